@@ -1,0 +1,24 @@
+# Catch2 2.13 tests, registered with CTest. tests/ mirrors the source tree.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_library(rubsim_test_main OBJECT support/catch_main.cpp)
+target_link_libraries(rubsim_test_main PUBLIC Catch2::Catch2)
+
+# rubsim_add_test(NAME SOURCES... LIBS libs...): one test executable, discovered by CTest.
+function(rubsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:rubsim_test_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 rubsim_flags ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    RUBSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RUBSIM_FCLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/fclib")
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(contacts)
+add_subdirectory(engine)
+add_subdirectory(elements)
+add_subdirectory(physics)
+add_subdirectory(rotor)
+add_subdirectory(app)
