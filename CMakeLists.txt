@@ -15,6 +15,7 @@ option(RUBSIM_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(RUBSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(RUBSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RUBSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RUBSIM_NO_MALLOC_CHECK "Compile Eigen's runtime no-malloc check in (tests assert the step allocates nothing)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -49,6 +50,10 @@ if(RUBSIM_SANITIZE)
 endif()
 
 include_directories(${PROJECT_SOURCE_DIR})
+if(RUBSIM_NO_MALLOC_CHECK)
+  # One definition for every translation unit (Eigen's check is an inline function).
+  add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
+endif()
 
 add_subdirectory(contacts)
 add_subdirectory(engine)

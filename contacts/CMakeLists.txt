@@ -4,5 +4,7 @@ add_library(rubsim_contact_kernels
   contact_problem.cpp
   prox.cpp
   prox_solver.cpp
+  geometry.cpp
+  fclib_io.cpp
 )
 target_link_libraries(rubsim_contact_kernels PUBLIC Eigen3::Eigen rubsim_hdf5 PRIVATE rubsim_flags)

@@ -29,8 +29,11 @@ enum class BlockKind {
   kFriction3D,   ///< 3 rows: normal + two tangents (spatial Coulomb disk)    (P3, P4)
 };
 
-/// Number of rows a block of kind `kind` occupies (kBilateral: given by the block).
+/// Number of rows a block of kind `kind` occupies; 0 for kBilateral, whose size the block gives.
 int block_rows(BlockKind kind);
+
+/// Name of a block kind, for messages ("friction3d").
+const char* to_string(BlockKind kind);
 
 /// One contact or joint in the problem.
 struct ContactBlock {
@@ -49,7 +52,14 @@ struct ContactProblem {
   int rows() const { return static_cast<int>(b.size()); }
 };
 
-/// Checks sizes and block layout; throws std::invalid_argument naming the block and quantity.
+/// Checks the layout (G is m x m, b has m rows, blocks contiguous from row 0 to m-1, each size
+/// matching its kind, bilateral 1..6 rows) and the data (finite G and b, friction blocks with a
+/// finite mu >= 0). Throws std::invalid_argument naming the block (or row) and the quantity.
+/// Allocates only to build the message of a failure.
 void validate(const ContactProblem& problem);
+
+/// The layout part of validate() alone (no check of values), O(number of blocks): what
+/// solve_prox() checks before touching memory. Throws std::invalid_argument like validate().
+void validate_layout(const ContactProblem& problem);
 
 }  // namespace rubsim

@@ -16,6 +16,10 @@ function(rubsim_add_test name)
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endfunction()
 
+# Tiny real models shared by the tests (tests/support/models.h).
+add_library(rubsim_test_support STATIC support/models.cpp)
+target_link_libraries(rubsim_test_support PUBLIC rubsim_engine PRIVATE rubsim_flags)
+
 add_subdirectory(contacts)
 add_subdirectory(engine)
 add_subdirectory(elements)

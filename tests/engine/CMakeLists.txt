@@ -1,1 +1,4 @@
 # tests of engine/
+rubsim_add_test(test_h5_series SOURCES test_h5_series.cpp LIBS rubsim_h5)
+rubsim_add_test(test_engine SOURCES test_step.cpp test_model.cpp test_linear_body.cpp
+                LIBS rubsim_test_support)

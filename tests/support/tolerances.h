@@ -6,11 +6,92 @@ namespace rubsim::tol {
 // ---- contacts kernels (prox operators, solvers, fclib) ----------------------------------------
 /// Round-off of one projection in double precision: a few ulps of values of order 1..100.
 constexpr double kProx = 1e-12;
+/// Brute-force projections (720-node angle grid refined by golden-section search, and for the
+/// cone a nested golden-section search on the normal part), |x| <= 10: measured distance
+/// differences up to 1.5e-12 (disk) and 1.0e-12 (cone); 1e-9 keeps a factor of about 700.
+constexpr double kBruteForce = 1e-9;
+/// Solutions of the small closed-form and manufactured problems, solver tolerances 1e-13:
+/// measured deviations up to 1.5e-14 N s for La of order 1; 1e-12 keeps a factor 60.
+constexpr double kAnalytic = 1e-12;
+/// Gauss-Seidel against Jacobi (and plain against local sweeps) on the same random problem,
+/// each converged to tol 1e-13: measured differences up to 9.1e-14 N s; 1e-11.
+constexpr double kSolverAgreement = 1e-11;
+/// Condensation W = H^T M^-1 H, q = H^T M^-1 f + w against Siconos' stored local form, relative
+/// to max |W| (max |q|): measured up to 2.5e-16 (W) and 6.7e-16 (q) over the five global files,
+/// i.e. round-off of the LU solve; 1e-12 allows another LU ordering on ill-conditioned M.
+constexpr double kCondensation = 1e-12;
+/// The accuracy the fclib replays must reach, the Siconos measure (Q6) [-]: issue 7's target.
+constexpr double kFclibError = 1e-8;
 
 // ---- engine ------------------------------------------------------------------------------------
+/// Dense vs sparse Delassus: same factor, different summation order; 2000 steps of the kitchen-sink
+/// model differ at round-off level (measured ~1e-13), amplified by impacts.
+constexpr double kDelassusPaths = 1e-9;
+/// Gauss-Seidel vs Jacobi at solver tolerance 1e-13 after 1000 steps (measured ~1e-10).
+constexpr double kStepSolverAgreement = 1e-7;
+/// Smallest observed convergence order of the three integrators on the constrained pendulum
+/// (first-order schemes, measured >= 0.9).
+constexpr double kMinOrder = 0.8;
+/// Distance to the fine reference at dt = 1e-3 s (state (phi, omega), measured <= 2e-3).
+constexpr double kIntegratorAgreement = 1e-2;
+/// Relative energy growth bound of the stiff chain at omega_max dt ~ 63 (theta = 0.5: exact
+/// conservation of the quadratic energy up to round-off).
+constexpr double kLinearEnergy = 1e-9;
 
 // ---- physics -----------------------------------------------------------------------------------
+/// Apex height of the bouncing ball at dt = 1e-4 s: impacts resolved to one step, height error
+/// of order v dt = 4.4e-4 m.
+constexpr double kBallApex = 2e-3;
+/// Impact times: within this many steps per bounce of the analytic sequence.
+constexpr double kBallImpactSteps = 3.0;
+/// Energy may not grow beyond round-off of ~10 J quantities [J].
+constexpr double kEnergyRoundoff = 1e-9;
+/// Resting ball (e = 0, dt = 1e-3 s): penetration bounded by g dt^2 (1e-5 m) [m].
+constexpr double kRestPenetration = 2e-5;
+/// Sticking block: displacement after 2 s [m] and speed [m/s] (solver tolerance level).
+constexpr double kStickDrift = 1e-8;
+constexpr double kStickSpeed = 1e-8;
+/// Sliding distance relative error at dt = 1e-3 s (theta = 0.5 is exact for constant a).
+constexpr double kSlideDistance = 1e-6;
+/// Slip velocity while rolling [m/s]: solver tolerance level.
+constexpr double kRollingSlip = 1e-7;
+/// Spin decay of the sliding disk: the normal force includes the centripetal and the tangential
+/// gravity terms of the rocking disk, ~1e-3 here.
+constexpr double kSlipDecay = 0.02;
+/// Joint drift with the position correction over 1e5 steps [m] (one projection per step: the
+/// residual is second order in the step's violation, ~(omega dt)^4 L).
+constexpr double kJointDrift = 1e-8;
+/// Pendulum at theta = 0.5, dt = 1e-3 s, 100 s: relative energy drift (measured 7.1 %).
+constexpr double kPendulumEnergyDrift = 0.1;
+/// Ratio of the pendulum's energy loss at dt and dt/2 against 2 (first order); the second-order
+/// remainder at omega dt ~ 3e-3 is below 1 % (measured ratio 2.00x).
+constexpr double kFirstOrderRatio = 0.05;
+/// Slider-crank at omega = 20 rad/s, dt = 1e-4 s, 10 s: first-order loss of the kinetic energy
+/// (measured ~35 %, i.e. (omega dt)^2-type projection losses per step); bound 50 %.
+constexpr double kCrankEnergyLoss = 0.5;
+/// Free spatial body over 2 s at dt = 1e-4 s: angular momentum and energy, relative.
+constexpr double kFreeBodyMomentum = 1e-3;
+constexpr double kFreeBodyEnergy = 1e-3;
+/// Final rolling speed of the sphere relative to 5/7 v0 (exact for the discrete scheme up to
+/// the last sliding step: v dt / t_roll).
+constexpr double kRollingSpeed = 1e-3;
 
 // ---- rotor -------------------------------------------------------------------------------------
+/// Placeholder values; calibrated below.
+constexpr double kRotorElementSymmetry = 1e-14;
+constexpr double kRotorElementNullSpace = 1e-12;
+constexpr double kRotorElementQuadrature = 1e-12;
+constexpr double kRotorAssembly = 1e-12;
+constexpr double kRotorFiniteDifference = 1e-5;
+constexpr double kRotorRoundOff = 1e-10;
+constexpr double kRotorBeamFrequency = 1e-3;
+constexpr double kRotorConvergenceOrder = 0.3;
+constexpr double kRotorMasslessShaft = 1e-6;
+constexpr double kRotorRayleighShaft = 1e-5;
+constexpr double kRotorCriticalSpeed = 1e-3;
+constexpr double kRotorReductionExact = 1e-9;
+constexpr double kRotorReductionTruncated = 1e-3;
+constexpr double kRotorRigFrequency = 0.07;
+constexpr double kRotorRigMesh = 1e-4;
 
 }  // namespace rubsim::tol

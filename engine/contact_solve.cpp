@@ -1,0 +1,130 @@
+// (S6) solve the Delassus system for La with the prox solver and the non-convergence policy;
+// (S9) position-level correction of closed contacts and joints.
+//
+//   (S9) at q_{k+1}:  find mu with  g_end + G mu = y,  y_B = 0 (joints),
+//                     y_N >= 0, mu_N >= 0, y_N mu_N = 0 (contacts active in this step)
+//        q <- q + T(q) Mhat^-1 W mu        (one projection step with this step's G and W)
+#include <Eigen/Geometry>
+#include <sstream>
+#include <utility>
+
+#include "engine/stages.h"
+
+namespace rubsim {
+
+namespace {
+
+std::string describe(const Data& data, const SolveStats& s) {
+  std::ostringstream out;
+  out << "contact solver " << to_string(s.status) << " at t = " << data.t << " s after "
+      << s.iterations << " iterations: residual " << s.residual << ", last change " << s.change
+      << ", active contacts " << data.step_stats.active_contacts;
+  return out.str();
+}
+
+// q += T(q) du for every body (quaternions by the exponential map).
+void displace(const Model& model, Data& data, const Eigen::VectorXd& du) {
+  for (const Body& b : model.bodies) {
+    if (b.kind == BodyKind::kSpatial) {
+      data.q.segment<3>(b.q_offset) += du.segment<3>(b.u_offset);
+      const Eigen::Vector3d rot = du.segment<3>(b.u_offset + 3);
+      Eigen::Quaterniond p(data.q(b.q_offset + 3), data.q(b.q_offset + 4), data.q(b.q_offset + 5),
+                           data.q(b.q_offset + 6));
+      const double angle = rot.norm();
+      if (angle > 0.0) p = p * Eigen::Quaterniond(Eigen::AngleAxisd(angle, rot / angle));
+      p.normalize();
+      data.q.segment<4>(b.q_offset + 3) << p.w(), p.x(), p.y(), p.z();
+    } else {
+      data.q.segment(b.q_offset, b.nq) += du.segment(b.u_offset, b.nu);
+    }
+  }
+}
+
+}  // namespace
+
+void solve_contacts(const Model& model, Data& data) {
+  if (model.m == 0) return;
+  const Options& o = model.options;
+  StepStats& st = data.step_stats;
+  st.retried = false;
+  // Inactive contacts: no impulse; warm start from the previous step for the others.
+  for (const ContactBlock& block : data.problem.blocks)
+    if (!block.active) data.La.segment(block.offset, block.size).setZero();
+  st.solve = solve_prox(data.problem, o.prox, data.La, data.prox);  // (S6)
+  if (st.solve.status != SolveStatus::kConverged && o.policy == NonConvergencePolicy::kRetry) {
+    ProxOptions retry = o.prox;
+    retry.method = o.prox.method == ProxMethod::kGaussSeidel ? ProxMethod::kJacobi
+                                                             : ProxMethod::kGaussSeidel;
+    retry.alpha = std::min(retry.alpha, 1.0);
+    retry.max_iterations = 10 * o.prox.max_iterations;
+    const int before = st.solve.iterations;
+    st.solve = solve_prox(data.problem, retry, data.La, data.prox);
+    st.solve.iterations += before;
+    st.retried = true;
+  }
+  RunStats& run = data.run_stats;
+  run.solver_iterations += st.solve.iterations;
+  run.max_solver_iterations = std::max(run.max_solver_iterations, st.solve.iterations);
+  if (st.solve.status != SolveStatus::kConverged) {
+    ++run.nonconverged_steps;
+    if (o.policy == NonConvergencePolicy::kStop || st.solve.status == SolveStatus::kDiverged)
+      throw SolverError(describe(data, st.solve));
+  }
+}
+
+void correct_positions(const Model& model, Data& data) {
+  StepStats& st = data.step_stats;
+  constraint_positions(model, data, data.g_end);
+  double violation = 0.0, penetration = 0.0;
+  for (size_t j = 0; j < model.joints.size(); ++j)
+    for (int k = 0; k < model.joint_rows[j]; ++k)
+      violation = std::max(violation, std::abs(data.g_end(model.joint_row[j] + k)));
+  for (size_t c = 0; c < model.contacts.size(); ++c)
+    if (data.active[c]) penetration = std::max(penetration, -data.g_end(model.contact_row[c]));
+  st.correction = SolveStats();
+  const bool needed = violation > 0.0 || penetration > 0.0;
+  if (model.options.position_correction && model.m > 0 && needed) {
+    // Swap in the position problem: same G, b = g_end, normal rows only (S9).
+    const size_t nj = model.joints.size();
+    size_t slot = nj;
+    for (size_t c = 0; c < model.contacts.size(); ++c) {
+      data.blocks_position[slot++].active = data.active[c] != 0;
+      if (model.contact_rows[c] > 1) ++slot;
+    }
+    data.b_position = data.g_end;
+    std::swap(data.problem.blocks, data.blocks_position);
+    std::swap(data.problem.b, data.b_position);
+    data.La_position.setZero();
+    st.correction = solve_prox(data.problem, model.options.prox, data.La_position, data.prox);
+    std::swap(data.problem.blocks, data.blocks_position);
+    std::swap(data.problem.b, data.b_position);
+    // du = Mhat^-1 W mu
+    Eigen::VectorXd& Wmu = data.scratch_nu;
+    Wmu.setZero();
+    for (int r = 0; r < model.m; ++r) {
+      const double mu = data.La_position(r);
+      if (mu == 0.0) continue;
+      const ConstraintRow& row = data.rows[static_cast<size_t>(r)];
+      for (int k = 0; k < row.ndof; ++k) Wmu(row.dof[k]) += row.W[k] * mu;
+    }
+    solve_mhat(model, data, Wmu, Wmu);
+    displace(model, data, Wmu);
+    constraint_positions(model, data, data.g_end);
+    violation = penetration = 0.0;
+    for (size_t j = 0; j < model.joints.size(); ++j)
+      for (int k = 0; k < model.joint_rows[j]; ++k)
+        violation = std::max(violation, std::abs(data.g_end(model.joint_row[j] + k)));
+    for (size_t c = 0; c < model.contacts.size(); ++c)
+      if (data.active[c]) penetration = std::max(penetration, -data.g_end(model.contact_row[c]));
+  }
+  st.max_joint_violation = violation;
+  st.max_penetration = std::max(penetration, 0.0);
+  data.run_stats.max_joint_violation = std::max(data.run_stats.max_joint_violation, violation);
+  data.run_stats.max_penetration = std::max(data.run_stats.max_penetration, st.max_penetration);
+}
+
+void displace_positions(const Model& model, Data& data, const Eigen::VectorXd& du) {
+  displace(model, data, du);
+}
+
+}  // namespace rubsim

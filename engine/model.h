@@ -1,0 +1,191 @@
+// Model: everything fixed during a run (design section 2). Built by ModelBuilder, validated once,
+// immutable afterwards; several Data may share one Model.
+//
+// Degrees of freedom, per body kind (u is what the laws and the mass matrix act on, q' = T(q) u):
+//   planar  rigid body  q = (x, y, phi) [m, m, rad]          u = (vx, vy, omega_z) world    nq = nu = 3
+//   spatial rigid body  q = (r, quaternion w x y z) [m, -]   u = (v world, omega body)     nq = 7, nu = 6
+//                       r' = v,  p' = 1/2 p (x) (0, omega)  (T(q) of the quaternion)
+//   linear  body        q, u of size n: M u' = f - D u - K q (shaft FE, modal models)     nq = nu = n
+// The mass matrix of every kind is constant in these coordinates (body-frame angular velocity
+// for spatial bodies; the gyroscopic term -omega x I omega is part of h).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contacts/prox_solver.h"
+#include "engine/time_function.h"
+
+namespace rubsim {
+
+struct Data;
+class Model;
+
+enum class BodyKind { kPlanar, kSpatial, kLinear };
+
+/// A rigid body (planar or spatial) or a linear flexible body.
+struct Body {
+  std::string name;
+  BodyKind kind = BodyKind::kPlanar;
+  double m = 0.0;                                     ///< mass [kg] (rigid)
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();        ///< inertia about the COM, body frame [kg m^2];
+                                                      ///< planar bodies use I(2,2)
+  Eigen::VectorXd q0, u0;                             ///< initial state, sizes nq, nu
+  bool gravity = true;                                ///< subject to Options::gravity
+  // Linear bodies: M u' = f - D u - K q, constant sparse n x n matrices, and a frame at each node.
+  Eigen::SparseMatrix<double> M_lin, D_lin, K_lin;    ///< [kg], [N s/m], [N/m] (generalised)
+  Eigen::VectorXd f_lin;                              ///< constant generalised force [N]
+  // Layout, set by ModelBuilder::build.
+  int q_offset = 0, u_offset = 0, nq = 0, nu = 0;
+};
+
+/// A frame attached to a body (or to ground, body = -1): the contours, joints and force elements
+/// refer to frames. On a linear body the frame follows the listed DOFs of one node.
+struct Frame {
+  std::string name;
+  int body = -1;                                          ///< -1: ground (inertial)
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();            ///< position in the body frame [m]
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();        ///< orientation in the body frame
+  std::array<int, 3> translation_dof{{-1, -1, -1}};       ///< linear body: local DOF of x, y, z
+  std::array<int, 3> rotation_dof{{-1, -1, -1}};          ///< linear body: small rotations about x, y, z
+};
+
+/// Point-to-point linear spring-damper between two frames: f = k (l - l0) + d l'.
+struct SpringDamper {
+  std::string name;
+  int frame1 = -1, frame2 = -1;
+  double k = 0.0;   ///< stiffness [N/m]
+  double d = 0.0;   ///< damping [N s/m]
+  double l0 = 0.0;  ///< unstretched length [m]
+};
+
+/// External force and torque on a frame (world components), shaped by a time function:
+///   F(t) = f(t) F0 (fixed direction)   or, when rotating,
+///   F(t) = f(t) |F0| (cos(Omega_F t + phase_F), sin(Omega_F t + phase_F), 0)  (rotating load).
+struct ExternalLoad {
+  std::string name;
+  int frame = -1;
+  Eigen::Vector3d F0 = Eigen::Vector3d::Zero();   ///< force [N]
+  Eigen::Vector3d M0 = Eigen::Vector3d::Zero();   ///< torque [N m]
+  TimeFunction shape;
+  bool rotating = false;
+  double Omega_F = 0.0;   ///< rotation speed of a rotating load [rad/s]
+  double phase_F = 0.0;   ///< phase of a rotating load [rad]
+};
+
+/// Bilateral constraint kinds between frame 1 and frame 2 (rows in parentheses):
+///   kRevolutePlanar  (2) origins coincide in the x-y plane
+///   kPrismaticPlanar (2) origin 2 on the x axis of frame 1, no relative rotation about z
+///   kFixedPlanar     (3) origins coincide in x-y, no relative rotation about z
+///   kSpherical       (3) origins coincide
+///   kFixedSpatial    (6) origins coincide, no relative rotation
+enum class JointKind { kRevolutePlanar, kPrismaticPlanar, kFixedPlanar, kSpherical, kFixedSpatial };
+
+struct Joint {
+  std::string name;
+  JointKind kind = JointKind::kRevolutePlanar;
+  int frame1 = -1, frame2 = -1;
+  double d_viscous = 0.0;   ///< viscous joint friction on the free relative motion [N m s or N s/m]
+};
+
+/// Unilateral contact kinds (contour 1 on frame1, contour 2 on frame2), geometry in contacts/geometry.h:
+///   kSpherePlane     sphere (radius1 >= 0, 0: point) at frame1 vs plane through frame2 with normal
+///                    frame2.R * normal (body frame of frame2)
+///   kCircleInCircle  disk (radius1) at frame1 inside ring (radius2 > radius1) at frame2; both in the
+///                    plane normal to frame2's z axis
+enum class ContactKind { kSpherePlane, kCircleInCircle };
+/// Friction directions of a contact: none, planar (one tangent in the plane normal to `axis`), spatial.
+enum class FrictionKind { kNone, kPlanar, kSpatial };
+
+struct Contact {
+  std::string name;
+  ContactKind kind = ContactKind::kSpherePlane;
+  int frame1 = -1, frame2 = -1;
+  double radius1 = 0.0, radius2 = 0.0;              ///< [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitY();  ///< plane normal in frame2 (sphere-plane)
+  FrictionKind friction = FrictionKind::kNone;
+  double mu = 0.0;   ///< Coulomb coefficient [-]
+  double e = 0.0;    ///< Newton restitution [-], 0 <= e <= 1
+};
+
+enum class IntegratorKind {
+  kMoreauJeanTheta,   ///< default: theta scheme, linear-implicit in the linear bodies
+  kMoreauMidpoint,    ///< Moreau's midpoint scheme, explicit h
+  kHalfExplicit,      ///< MBSim's half-explicit time stepping: positions first, first order
+};
+enum class DelassusMethod {
+  kSparse,  ///< G from the compliance of each body at its constraint DOFs (default)
+  kDense,   ///< G = W^T (Mhat^-1 W) with dense W, one factor solve per column (reference)
+};
+enum class NonConvergencePolicy {
+  kWarn,    ///< keep the last iterate, count the step in the statistics
+  kRetry,   ///< retry once with Jacobi <-> Gauss-Seidel and 10x the iterations, then warn
+  kStop,    ///< throw rubsim::SolverError with the statistics
+};
+
+/// Integrator, solver and output options (typed, with units).
+struct Options {
+  double dt = 1e-4;           ///< step [s]
+  double t_end = 1.0;         ///< end time [s]
+  double t0 = 0.0;            ///< start time [s]
+  IntegratorKind integrator = IntegratorKind::kMoreauJeanTheta;
+  double theta = 0.5;         ///< theta in [0.5, 1] (Moreau-Jean)
+  double gamma = 1.0;         ///< activation: contact active when g + gamma dt gd <= 0, gamma in [0, 1]
+  DelassusMethod delassus = DelassusMethod::kSparse;
+  ProxOptions prox;
+  NonConvergencePolicy policy = NonConvergencePolicy::kWarn;
+  bool position_correction = true;    ///< (S9) project closed contacts and joints onto g >= 0, g_B = 0
+  double gap_stabilisation = 1.0;     ///< factor on min(g_N, 0)/dt in the normal law [-], in [0, 1]
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< [m/s^2]
+  double output_interval = 1e-3;      ///< [s], an integer multiple of dt; 0: no output
+  double flush_interval = 0.1;        ///< [s] of simulated time between file flushes
+};
+
+/// User-extensible force element (one level of virtual interface, design: users extend here).
+class ForceElement {
+ public:
+  virtual ~ForceElement() = default;
+  virtual std::string name() const = 0;
+  /// Adds the element's generalised forces to h (size nu) at the state of `data`.
+  /// Must not allocate (it is called inside the step).
+  virtual void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const = 0;
+};
+
+/// The immutable model. Fields are public for reading; only ModelBuilder writes them.
+class Model {
+ public:
+  std::vector<Body> bodies;
+  std::vector<Frame> frames;
+  std::vector<SpringDamper> springs;
+  std::vector<ExternalLoad> loads;
+  std::vector<Joint> joints;
+  std::vector<Contact> contacts;
+  std::vector<std::shared_ptr<const ForceElement>> force_elements;
+  Options options;
+  std::string description;   ///< free text, e.g. the scenario file, stored in the output
+
+  int nq = 0, nu = 0;        ///< total sizes
+  // Constraint row layout: joints first, then contacts (normal row, then tangent rows).
+  std::vector<int> joint_row, joint_rows;       ///< first row and row count of each joint
+  std::vector<int> contact_row, contact_rows;   ///< first row and row count of each contact
+  int m = 0;                                    ///< total constraint rows
+  int output_every = 0;                         ///< steps between output rows (0: none)
+
+  int find_body(const std::string& name) const;   ///< -1 if absent
+  int find_frame(const std::string& name) const;  ///< -1 if absent
+};
+
+/// Number of constraint rows of a joint kind / a contact's friction kind.
+int joint_row_count(JointKind kind);
+int friction_row_count(FrictionKind kind);
+
+const char* to_string(BodyKind kind);
+const char* to_string(JointKind kind);
+const char* to_string(ContactKind kind);
+const char* to_string(IntegratorKind kind);
+
+}  // namespace rubsim

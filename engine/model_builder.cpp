@@ -1,0 +1,372 @@
+#include "engine/model_builder.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace rubsim {
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+[[noreturn]] void fail(const std::string& what) { throw ModelError(what); }
+
+bool finite(const Eigen::MatrixXd& x) { return x.allFinite(); }
+
+void check_frame(const Model& model, int frame, const std::string& owner, const char* which) {
+  if (frame < 0 || frame >= static_cast<int>(model.frames.size()))
+    fail(owner + ": " + which + " index " + std::to_string(frame) + " does not name a frame");
+}
+
+int body_of(const Model& model, int frame) { return model.frames[static_cast<size_t>(frame)].body; }
+
+}  // namespace
+
+int joint_row_count(JointKind kind) {
+  switch (kind) {
+    case JointKind::kRevolutePlanar: return 2;
+    case JointKind::kPrismaticPlanar: return 2;
+    case JointKind::kFixedPlanar: return 3;
+    case JointKind::kSpherical: return 3;
+    case JointKind::kFixedSpatial: return 6;
+  }
+  return 0;
+}
+
+int friction_row_count(FrictionKind kind) {
+  switch (kind) {
+    case FrictionKind::kNone: return 0;
+    case FrictionKind::kPlanar: return 1;
+    case FrictionKind::kSpatial: return 2;
+  }
+  return 0;
+}
+
+int Model::find_body(const std::string& name) const {
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::find_frame(const std::string& name) const {
+  for (size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int ModelBuilder::add_planar_body(const std::string& name, double m, double J,
+                                  const Eigen::Vector3d& q0, const Eigen::Vector3d& u0) {
+  Body b;
+  b.name = name;
+  b.kind = BodyKind::kPlanar;
+  b.m = m;
+  b.I(2, 2) = J;
+  b.q0 = q0;
+  b.u0 = u0;
+  model_.bodies.push_back(b);
+  const int index = static_cast<int>(model_.bodies.size()) - 1;
+  add_frame(name, index, Eigen::Vector3d::Zero());
+  return index;
+}
+
+int ModelBuilder::add_spatial_body(const std::string& name, double m, const Eigen::Matrix3d& I,
+                                   const Eigen::Vector3d& r0, const Eigen::Quaterniond& R0,
+                                   const Eigen::Vector3d& v0, const Eigen::Vector3d& omega0) {
+  Body b;
+  b.name = name;
+  b.kind = BodyKind::kSpatial;
+  b.m = m;
+  b.I = I;
+  b.q0.resize(7);
+  b.q0 << r0, R0.w(), R0.x(), R0.y(), R0.z();
+  b.u0.resize(6);
+  b.u0 << v0, omega0;
+  model_.bodies.push_back(b);
+  const int index = static_cast<int>(model_.bodies.size()) - 1;
+  add_frame(name, index, Eigen::Vector3d::Zero());
+  return index;
+}
+
+int ModelBuilder::add_linear_body(const std::string& name, const Eigen::SparseMatrix<double>& M,
+                                  const Eigen::SparseMatrix<double>& D,
+                                  const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& f,
+                                  const Eigen::VectorXd& q0, const Eigen::VectorXd& u0) {
+  Body b;
+  b.name = name;
+  b.kind = BodyKind::kLinear;
+  b.M_lin = M;
+  b.D_lin = D;
+  b.K_lin = K;
+  b.f_lin = f;
+  b.q0 = q0;
+  b.u0 = u0;
+  b.gravity = false;
+  model_.bodies.push_back(std::move(b));
+  return static_cast<int>(model_.bodies.size()) - 1;
+}
+
+int ModelBuilder::add_frame(const std::string& name, int body, const Eigen::Vector3d& r,
+                            const Eigen::Matrix3d& R) {
+  Frame f;
+  f.name = name;
+  f.body = body;
+  f.r = r;
+  f.R = R;
+  model_.frames.push_back(f);
+  return static_cast<int>(model_.frames.size()) - 1;
+}
+
+int ModelBuilder::add_node_frame(const std::string& name, int body, const Eigen::Vector3d& r_ref,
+                                 const std::array<int, 3>& translation_dof,
+                                 const std::array<int, 3>& rotation_dof) {
+  Frame f;
+  f.name = name;
+  f.body = body;
+  f.r = r_ref;
+  f.translation_dof = translation_dof;
+  f.rotation_dof = rotation_dof;
+  model_.frames.push_back(f);
+  return static_cast<int>(model_.frames.size()) - 1;
+}
+
+int ModelBuilder::add_spring(const SpringDamper& spring) {
+  model_.springs.push_back(spring);
+  return static_cast<int>(model_.springs.size()) - 1;
+}
+int ModelBuilder::add_load(const ExternalLoad& load) {
+  model_.loads.push_back(load);
+  return static_cast<int>(model_.loads.size()) - 1;
+}
+int ModelBuilder::add_joint(const Joint& joint) {
+  model_.joints.push_back(joint);
+  return static_cast<int>(model_.joints.size()) - 1;
+}
+int ModelBuilder::add_contact(const Contact& contact) {
+  model_.contacts.push_back(contact);
+  return static_cast<int>(model_.contacts.size()) - 1;
+}
+void ModelBuilder::add_force_element(std::shared_ptr<const ForceElement> element) {
+  if (!element) fail("force element: null pointer");
+  model_.force_elements.push_back(std::move(element));
+}
+void ModelBuilder::set_body_gravity(int body, bool on) {
+  if (body < 0 || body >= static_cast<int>(model_.bodies.size()))
+    fail("set_body_gravity: no body " + std::to_string(body));
+  model_.bodies[static_cast<size_t>(body)].gravity = on;
+}
+
+void validate(const Options& o) {
+  auto opt = [](const std::string& what) { fail("options: " + what); };
+  if (!(o.dt > 0.0) || !std::isfinite(o.dt)) opt("step dt must be > 0 s, got " + num(o.dt) + " s");
+  if (!(o.t_end > o.t0) || !std::isfinite(o.t_end))
+    opt("t_end must be > t0 = " + num(o.t0) + " s, got " + num(o.t_end) + " s");
+  if (o.integrator == IntegratorKind::kMoreauJeanTheta && !(o.theta >= 0.5 && o.theta <= 1.0))
+    opt("theta must be in [0.5, 1], got " + num(o.theta));
+  if (!(o.gamma >= 0.0 && o.gamma <= 1.0)) opt("gamma must be in [0, 1], got " + num(o.gamma));
+  if (!(o.gap_stabilisation >= 0.0 && o.gap_stabilisation <= 1.0))
+    opt("gap_stabilisation must be in [0, 1], got " + num(o.gap_stabilisation));
+  if (!(o.output_interval >= 0.0)) opt("output interval must be >= 0 s");
+  if (o.output_interval > 0.0) {
+    const double n = o.output_interval / o.dt;
+    if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1.0)
+      opt("output interval " + num(o.output_interval) + " s is not an integer multiple of the step " +
+          num(o.dt) + " s");
+  }
+  if (!(o.flush_interval > 0.0)) opt("flush interval must be > 0 s, got " + num(o.flush_interval));
+  if (!o.gravity.allFinite()) opt("gravity must be finite");
+  try {
+    validate(o.prox);
+  } catch (const std::invalid_argument& e) {
+    opt(std::string("solver: ") + e.what());
+  }
+}
+
+Model ModelBuilder::build() {
+  Model model = std::move(model_);
+  model_ = Model();
+  std::set<std::string> names;
+  auto unique = [&](const std::string& kind, const std::string& name) {
+    if (name.empty()) fail(kind + ": empty name");
+    if (!names.insert(kind + "/" + name).second) fail(kind + " '" + name + "': name used twice");
+  };
+
+  // Bodies: parameters and DOF layout.
+  int nq = 0, nu = 0;
+  for (Body& b : model.bodies) {
+    const std::string who = std::string(to_string(b.kind)) + " body '" + b.name + "'";
+    unique("body", b.name);
+    if (b.kind != BodyKind::kLinear) {
+      if (!(b.m > 0.0) || !std::isfinite(b.m)) fail(who + ": mass must be > 0 kg, got " + num(b.m) + " kg");
+      if (!finite(b.I)) fail(who + ": inertia must be finite");
+    }
+    switch (b.kind) {
+      case BodyKind::kPlanar:
+        b.nq = b.nu = 3;
+        if (!(b.I(2, 2) > 0.0))
+          fail(who + ": moment of inertia must be > 0 kg m^2, got " + num(b.I(2, 2)) + " kg m^2");
+        break;
+      case BodyKind::kSpatial: {
+        b.nq = 7;
+        b.nu = 6;
+        if ((b.I - b.I.transpose()).norm() > 1e-12 * b.I.norm()) fail(who + ": inertia must be symmetric");
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.I);
+        if (!(eig.eigenvalues().minCoeff() > 0.0))
+          fail(who + ": inertia must be positive definite, smallest principal moment " +
+               num(eig.eigenvalues().minCoeff()) + " kg m^2");
+        const double qn = b.q0.segment<4>(3).norm();
+        if (!(qn > 0.5)) fail(who + ": initial orientation quaternion must be a unit quaternion");
+        b.q0.segment<4>(3) /= qn;
+        break;
+      }
+      case BodyKind::kLinear: {
+        const int n = static_cast<int>(b.M_lin.rows());
+        b.nq = b.nu = n;
+        if (n == 0 || b.M_lin.cols() != n) fail(who + ": mass matrix must be square and non-empty");
+        if (b.D_lin.rows() != n || b.D_lin.cols() != n)
+          fail(who + ": damping matrix must be " + std::to_string(n) + " x " + std::to_string(n));
+        if (b.K_lin.rows() != n || b.K_lin.cols() != n)
+          fail(who + ": stiffness matrix must be " + std::to_string(n) + " x " + std::to_string(n));
+        if (b.f_lin.size() == 0) b.f_lin = Eigen::VectorXd::Zero(n);
+        if (b.f_lin.size() != n) fail(who + ": force vector must have " + std::to_string(n) + " entries");
+        break;
+      }
+    }
+    if (b.q0.size() != b.nq) fail(who + ": initial position needs " + std::to_string(b.nq) + " entries");
+    if (b.u0.size() != b.nu) fail(who + ": initial velocity needs " + std::to_string(b.nu) + " entries");
+    if (!b.q0.allFinite() || !b.u0.allFinite()) fail(who + ": initial state must be finite");
+    b.q_offset = nq;
+    b.u_offset = nu;
+    nq += b.nq;
+    nu += b.nu;
+  }
+  model.nq = nq;
+  model.nu = nu;
+  if (nu == 0) fail("model: no bodies");
+
+  for (const Frame& f : model.frames) {
+    const std::string who = "frame '" + f.name + "'";
+    unique("frame", f.name);
+    if (f.body < -1 || f.body >= static_cast<int>(model.bodies.size()))
+      fail(who + ": body index " + std::to_string(f.body) + " out of range");
+    if (!f.r.allFinite() || !f.R.allFinite()) fail(who + ": position and orientation must be finite");
+    if ((f.R.transpose() * f.R - Eigen::Matrix3d::Identity()).norm() > 1e-9)
+      fail(who + ": orientation must be a rotation matrix");
+    if (f.body >= 0) {
+      const Body& b = model.bodies[static_cast<size_t>(f.body)];
+      for (int k = 0; k < 3; ++k) {
+        for (int dof : {f.translation_dof[k], f.rotation_dof[k]}) {
+          if (dof != -1 && b.kind != BodyKind::kLinear)
+            fail(who + ": node DOFs are only for linear bodies");
+          if (dof < -1 || dof >= b.nu)
+            fail(who + ": node DOF " + std::to_string(dof) + " out of range for body '" + b.name + "'");
+        }
+      }
+    }
+  }
+
+  for (const SpringDamper& s : model.springs) {
+    const std::string who = "spring-damper '" + s.name + "'";
+    unique("spring", s.name);
+    check_frame(model, s.frame1, who, "frame1");
+    check_frame(model, s.frame2, who, "frame2");
+    if (s.frame1 == s.frame2) fail(who + ": frame1 and frame2 must differ");
+    if (!(s.k >= 0.0) || !std::isfinite(s.k)) fail(who + ": stiffness must be >= 0 N/m, got " + num(s.k) + " N/m");
+    if (!(s.d >= 0.0) || !std::isfinite(s.d)) fail(who + ": damping must be >= 0 N s/m, got " + num(s.d) + " N s/m");
+    if (!(s.l0 >= 0.0)) fail(who + ": unstretched length must be >= 0 m, got " + num(s.l0) + " m");
+  }
+
+  for (const ExternalLoad& l : model.loads) {
+    const std::string who = "load '" + l.name + "'";
+    unique("load", l.name);
+    check_frame(model, l.frame, who, "frame");
+    if (!l.F0.allFinite() || !l.M0.allFinite()) fail(who + ": force and torque must be finite");
+    if (!std::isfinite(l.Omega_F) || !std::isfinite(l.phase_F)) fail(who + ": rotation must be finite");
+    validate(l.shape, who);
+  }
+
+  int m = 0;
+  for (const Joint& j : model.joints) {
+    const std::string who = std::string(to_string(j.kind)) + " joint '" + j.name + "'";
+    unique("joint", j.name);
+    check_frame(model, j.frame1, who, "frame1");
+    check_frame(model, j.frame2, who, "frame2");
+    if (body_of(model, j.frame1) == body_of(model, j.frame2))
+      fail(who + ": frame1 and frame2 are on the same body");
+    if (!(j.d_viscous >= 0.0)) fail(who + ": viscous friction must be >= 0, got " + num(j.d_viscous));
+    model.joint_row.push_back(m);
+    model.joint_rows.push_back(joint_row_count(j.kind));
+    m += joint_row_count(j.kind);
+  }
+
+  for (Contact& c : model.contacts) {
+    const std::string who = std::string(to_string(c.kind)) + " contact '" + c.name + "'";
+    unique("contact", c.name);
+    check_frame(model, c.frame1, who, "frame1");
+    check_frame(model, c.frame2, who, "frame2");
+    if (body_of(model, c.frame1) == body_of(model, c.frame2))
+      fail(who + ": both contours are on the same body");
+    if (!(c.radius1 >= 0.0) || !std::isfinite(c.radius1))
+      fail(who + ": radius1 must be >= 0 m, got " + num(c.radius1) + " m");
+    if (c.kind == ContactKind::kCircleInCircle && !(c.radius2 > c.radius1))
+      fail(who + ": ring radius2 = " + num(c.radius2) + " m must exceed disk radius1 = " +
+           num(c.radius1) + " m (clearance must be > 0)");
+    if (c.kind == ContactKind::kSpherePlane) {
+      if (!(c.normal.norm() > 0.0) || !c.normal.allFinite()) fail(who + ": plane normal must be non-zero");
+      c.normal.normalize();
+    }
+    if (!(c.mu >= 0.0) || !std::isfinite(c.mu)) fail(who + ": friction coefficient mu must be >= 0, got " + num(c.mu));
+    if (!(c.e >= 0.0 && c.e <= 1.0)) fail(who + ": restitution e must be in [0, 1], got " + num(c.e));
+    model.contact_row.push_back(m);
+    model.contact_rows.push_back(1 + friction_row_count(c.friction));
+    m += 1 + friction_row_count(c.friction);
+  }
+  model.m = m;
+
+  validate(model.options);
+  const Options& o = model.options;
+  model.output_every =
+      o.output_interval > 0.0 ? static_cast<int>(std::lround(o.output_interval / o.dt)) : 0;
+  return model;
+}
+
+const char* to_string(BodyKind kind) {
+  switch (kind) {
+    case BodyKind::kPlanar: return "planar";
+    case BodyKind::kSpatial: return "spatial";
+    case BodyKind::kLinear: return "linear";
+  }
+  return "?";
+}
+const char* to_string(JointKind kind) {
+  switch (kind) {
+    case JointKind::kRevolutePlanar: return "revolute";
+    case JointKind::kPrismaticPlanar: return "prismatic";
+    case JointKind::kFixedPlanar: return "fixed planar";
+    case JointKind::kSpherical: return "spherical";
+    case JointKind::kFixedSpatial: return "fixed";
+  }
+  return "?";
+}
+const char* to_string(ContactKind kind) {
+  switch (kind) {
+    case ContactKind::kSpherePlane: return "sphere-plane";
+    case ContactKind::kCircleInCircle: return "circle-in-circle";
+  }
+  return "?";
+}
+const char* to_string(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::kMoreauJeanTheta: return "moreau-jean-theta";
+    case IntegratorKind::kMoreauMidpoint: return "moreau-midpoint";
+    case IntegratorKind::kHalfExplicit: return "half-explicit";
+  }
+  return "?";
+}
+
+}  // namespace rubsim

@@ -1,0 +1,67 @@
+// ModelBuilder: the C++ API that assembles a Model. build() lays out the DOFs and constraint rows
+// and validates every element once; errors name the element and the quantity.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+
+#include "engine/model.h"
+
+namespace rubsim {
+
+/// Thrown for an inadmissible model or option; what() names the element and the quantity.
+class ModelError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class ModelBuilder {
+ public:
+  /// Planar rigid body, q = (x, y, phi), u = (vx, vy, omega); J about the COM [kg m^2].
+  /// Also creates a frame of the same name at the COM. Returns the body index.
+  int add_planar_body(const std::string& name, double m, double J, const Eigen::Vector3d& q0,
+                      const Eigen::Vector3d& u0 = Eigen::Vector3d::Zero());
+  /// Spatial rigid body with inertia I (body frame, about the COM), initial pose (r0, R0) and
+  /// velocities v0 (world) and omega0 (body frame). Also creates a frame of the same name.
+  int add_spatial_body(const std::string& name, double m, const Eigen::Matrix3d& I,
+                       const Eigen::Vector3d& r0,
+                       const Eigen::Quaterniond& R0 = Eigen::Quaterniond::Identity(),
+                       const Eigen::Vector3d& v0 = Eigen::Vector3d::Zero(),
+                       const Eigen::Vector3d& omega0 = Eigen::Vector3d::Zero());
+  /// Linear flexible body M u' = f - D u - K q with n = M.rows() DOFs.
+  int add_linear_body(const std::string& name, const Eigen::SparseMatrix<double>& M,
+                      const Eigen::SparseMatrix<double>& D, const Eigen::SparseMatrix<double>& K,
+                      const Eigen::VectorXd& f, const Eigen::VectorXd& q0,
+                      const Eigen::VectorXd& u0);
+  /// Frame on body `body` (-1: ground) at r with orientation R in the body frame.
+  int add_frame(const std::string& name, int body, const Eigen::Vector3d& r,
+                const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity());
+  /// Frame on a node of a linear body, following the given local DOFs (-1: none).
+  int add_node_frame(const std::string& name, int body, const Eigen::Vector3d& r_ref,
+                     const std::array<int, 3>& translation_dof,
+                     const std::array<int, 3>& rotation_dof);
+  int add_spring(const SpringDamper& spring);
+  int add_load(const ExternalLoad& load);
+  int add_joint(const Joint& joint);
+  int add_contact(const Contact& contact);
+  void add_force_element(std::shared_ptr<const ForceElement> element);
+  void set_gravity(const Eigen::Vector3d& g) { model_.options.gravity = g; }
+  void set_body_gravity(int body, bool on);
+  Options& options() { return model_.options; }
+  void set_description(const std::string& text) { model_.description = text; }
+
+  int find_frame(const std::string& name) const { return model_.find_frame(name); }
+  int find_body(const std::string& name) const { return model_.find_body(name); }
+
+  /// Validates and returns the model; the builder is left empty. Throws ModelError.
+  Model build();
+
+ private:
+  Model model_;
+};
+
+/// Throws ModelError naming the option if the options are inadmissible.
+void validate(const Options& options);
+
+}  // namespace rubsim

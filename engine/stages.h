@@ -1,0 +1,66 @@
+// The stages of one time step (design section 3). Each stage is a free function over
+// (const Model&, Data&); engine/step.cpp calls them in order.
+//
+//   (S1)  predict_positions      positions and time where the laws are evaluated
+//   (S2)  evaluate_frames        frame kinematics at (q, u, t_eval)
+//         compute_h              smooth forces h(q, u, t_eval)
+//         evaluate_constraints   rows of W, w, g for joints and contacts; the active set
+//   (S3)  factorize              per-body iteration matrix Mhat, refactorised only when it changes
+//   (S5)  free_velocity          u_free = u + Mhat^-1 dt (h - theta dt K u)
+//         assemble_delassus      G = W^T Mhat^-1 W (sparse or dense path), b = W^T u_free + w + ...
+//   (S6)  solve_contacts         prox iteration for La, with the non-convergence policy
+//   (S7)  apply_impulses         u = u_free + Mhat^-1 W La
+//   (S8)  update_positions       q_{k+1}, t_{k+1}
+//   (S9)  correct_positions      projection of closed contacts and joints onto g >= 0, g_B = 0
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+
+#include "engine/data.h"
+#include "engine/model.h"
+
+namespace rubsim {
+
+/// Thrown by the kStop policy when the contact solver does not converge; what() has the statistics.
+class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void predict_positions(const Model& model, Data& data);     // (S1)
+void evaluate_frames(const Model& model, Data& data);       // (S2)
+void compute_h(const Model& model, Data& data);             // (S2)
+void evaluate_constraints(const Model& model, Data& data);  // (S2), (S4)
+void factorize(const Model& model, Data& data);             // (S3)
+void free_velocity(const Model& model, Data& data);         // (S5)
+void assemble_delassus(const Model& model, Data& data);     // (S5)
+void solve_contacts(const Model& model, Data& data);        // (S6)
+void apply_impulses(const Model& model, Data& data);        // (S7)
+void update_positions(const Model& model, Data& data);      // (S8)
+void correct_positions(const Model& model, Data& data);     // (S9)
+
+/// x = Mhat^-1 b for the whole system, block by block (after factorize). b and x of size nu,
+/// may alias. No allocation.
+void solve_mhat(const Model& model, Data& data, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
+/// Position-level values g of all rows at the current q (frames re-evaluated), for (S9) and the
+/// statistics; tangent rows get 0.
+void constraint_positions(const Model& model, Data& data, Eigen::VectorXd& g_end);
+
+/// q += T(q) du for every body (spatial bodies: exponential map of the body-frame rotation).
+void displace_positions(const Model& model, Data& data, const Eigen::VectorXd& du);
+
+/// Implicitness of the current integrator: theta for Moreau-Jean, 0 for the explicit schemes.
+double implicit_theta(const Options& options);
+
+/// Adds J^T F + J_R^T M of a frame (force F and torque M, world) to the generalised force h.
+void add_frame_wrench(const FrameState& frame, const Eigen::Vector3d& F, const Eigen::Vector3d& M,
+                      Eigen::VectorXd& h);
+
+/// Kinetic energy 1/2 u^T M u and potential energy of gravity and springs [J] at the current state
+/// (after evaluate_frames). Linear bodies contribute 1/2 q^T K q.
+double kinetic_energy(const Model& model, const Data& data);
+double potential_energy(const Model& model, const Data& data);
+
+}  // namespace rubsim

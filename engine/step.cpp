@@ -1,0 +1,32 @@
+// The step pipeline (design section 3): every integrator runs the same stages; the integrator
+// decides where the laws are evaluated (S1) and how positions move (S8). Read this file first.
+#include "engine/step.h"
+
+#include "engine/stages.h"
+
+namespace rubsim {
+
+void step(const Model& model, Data& data) {
+  // (S1) positions and time at which h, W and the laws are evaluated
+  predict_positions(model, data);
+  // (S2) kinematics, smooth forces, constraint rows and the active set (S4: W, w)
+  evaluate_frames(model, data);
+  compute_h(model, data);
+  evaluate_constraints(model, data);
+  // (S3) iteration matrix, factorised once and reused while unchanged
+  factorize(model, data);
+  // (S5) free velocity and the Delassus system gd+ = G La + b
+  free_velocity(model, data);
+  assemble_delassus(model, data);
+  // (S6) set-valued laws by prox iteration
+  solve_contacts(model, data);
+  // (S7) velocity update with the impulses
+  apply_impulses(model, data);
+  // (S8) positions and time
+  update_positions(model, data);
+  // (S9) position-level correction of closed contacts and joints (also refreshes the frames)
+  correct_positions(model, data);
+  ++data.run_stats.steps;
+}
+
+}  // namespace rubsim

@@ -1,0 +1,17 @@
+# tests of contacts/
+rubsim_add_test(test_contacts_prox
+  SOURCES test_prox.cpp test_prox_solver.cpp test_fclib.cpp
+  LIBS rubsim_contact_kernels)
+
+# The no-allocation check needs the kernels themselves compiled with EIGEN_RUNTIME_NO_MALLOC
+# (Eigen's check is inline code in the caller), so this test builds its own copy of the kernel
+# sources instead of linking rubsim_contact_kernels.
+get_target_property(rubsim_contact_kernel_dir rubsim_contact_kernels SOURCE_DIR)
+get_target_property(rubsim_contact_kernel_sources rubsim_contact_kernels SOURCES)
+list(TRANSFORM rubsim_contact_kernel_sources PREPEND "${rubsim_contact_kernel_dir}/")
+rubsim_add_test(test_contacts_no_malloc
+  SOURCES test_prox_no_malloc.cpp ${rubsim_contact_kernel_sources}
+  LIBS Eigen3::Eigen rubsim_hdf5)
+# Eigen's check is an eigen_assert, compiled out by NDEBUG: keep assertions on in this target.
+target_compile_definitions(test_contacts_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_contacts_no_malloc PRIVATE -UNDEBUG)

@@ -1,0 +1,106 @@
+// Model building: layout, and bad input gives one clear error naming the element and quantity.
+#include <catch2/catch.hpp>
+
+#include "engine/data.h"
+#include "engine/model_builder.h"
+#include "engine/step.h"
+#include "tests/support/models.h"
+
+using namespace rubsim;
+using Catch::Matchers::Contains;
+
+TEST_CASE("DOF and row layout", "[engine][model]") {
+  const Model m = test::kitchen_sink(Options());
+  CHECK(m.nu == 4 + 3 * 4 + 6);
+  CHECK(m.nq == 4 + 3 * 4 + 7);
+  int rows = 0;
+  for (size_t j = 0; j < m.joints.size(); ++j) rows += m.joint_rows[j];
+  for (size_t c = 0; c < m.contacts.size(); ++c) rows += m.contact_rows[c];
+  CHECK(rows == m.m);
+}
+
+TEST_CASE("bad input names the element and the quantity", "[engine][model][errors]") {
+  SECTION("negative mass") {
+    ModelBuilder b;
+    b.add_planar_body("wheel", -2.0, 1.0, Eigen::Vector3d::Zero());
+    REQUIRE_THROWS_WITH(b.build(), Contains("wheel") && Contains("mass") && Contains("-2"));
+  }
+  SECTION("theta outside [0.5, 1]") {
+    ModelBuilder b;
+    b.add_planar_body("wheel", 1.0, 1.0, Eigen::Vector3d::Zero());
+    b.options().theta = 0.3;
+    REQUIRE_THROWS_WITH(b.build(), Contains("theta") && Contains("0.3"));
+  }
+  SECTION("step does not divide the output interval") {
+    ModelBuilder b;
+    b.add_planar_body("wheel", 1.0, 1.0, Eigen::Vector3d::Zero());
+    b.options().dt = 3e-4;
+    b.options().output_interval = 1e-3;
+    REQUIRE_THROWS_WITH(b.build(), Contains("output interval") && Contains("multiple"));
+  }
+  SECTION("non-positive step") {
+    ModelBuilder b;
+    b.add_planar_body("wheel", 1.0, 1.0, Eigen::Vector3d::Zero());
+    b.options().dt = 0.0;
+    REQUIRE_THROWS_WITH(b.build(), Contains("step dt"));
+  }
+  SECTION("ring smaller than the disk") {
+    ModelBuilder b;
+    b.add_planar_body("disk", 1.0, 1.0, Eigen::Vector3d::Zero());
+    Contact c;
+    c.name = "rub";
+    c.kind = ContactKind::kCircleInCircle;
+    c.frame1 = b.find_frame("disk");
+    c.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
+    c.radius1 = 0.05;
+    c.radius2 = 0.04;
+    b.add_contact(c);
+    REQUIRE_THROWS_WITH(b.build(), Contains("rub") && Contains("clearance"));
+  }
+  SECTION("restitution above 1 and a frame that does not exist") {
+    ModelBuilder b;
+    b.add_planar_body("ball", 1.0, 1.0, Eigen::Vector3d::Zero());
+    Contact c;
+    c.name = "floor";
+    c.frame1 = b.find_frame("ball");
+    c.frame2 = b.add_frame("ground", -1, Eigen::Vector3d::Zero());
+    c.e = 1.5;
+    b.add_contact(c);
+    REQUIRE_THROWS_WITH(b.build(), Contains("floor") && Contains("restitution"));
+    ModelBuilder b2;
+    b2.add_planar_body("ball", 1.0, 1.0, Eigen::Vector3d::Zero());
+    Joint j;
+    j.name = "hinge";
+    j.frame1 = 0;
+    j.frame2 = 7;
+    b2.add_joint(j);
+    REQUIRE_THROWS_WITH(b2.build(), Contains("hinge") && Contains("frame2"));
+  }
+  SECTION("duplicate names") {
+    ModelBuilder b;
+    b.add_planar_body("a", 1.0, 1.0, Eigen::Vector3d::Zero());
+    b.add_planar_body("a", 1.0, 1.0, Eigen::Vector3d::Zero());
+    REQUIRE_THROWS_WITH(b.build(), Contains("'a'") && Contains("twice"));
+  }
+}
+
+TEST_CASE("non-convergence is a reported status, the stop policy throws with statistics",
+          "[engine][policy]") {
+  Options o;
+  o.dt = 1e-3;
+  o.prox.max_iterations = 1;
+  o.prox.tol_La = o.prox.tol_residual = 1e-15;
+  SECTION("warn: counted") {
+    const Model model = test::block_on_incline(0.3, 0.4, 0.0, o);
+    Data data = make_data(model);
+    for (int k = 0; k < 10; ++k) step(model, data);
+    CHECK(data.run_stats.nonconverged_steps > 0);
+  }
+  SECTION("stop: throws SolverError naming the iterations and residual") {
+    o.policy = NonConvergencePolicy::kStop;
+    const Model model = test::block_on_incline(0.3, 0.4, 0.0, o);
+    Data data = make_data(model);
+    REQUIRE_THROWS_WITH([&] { for (int k = 0; k < 10; ++k) step(model, data); }(),
+                        Contains("iterations") && Contains("residual"));
+  }
+}

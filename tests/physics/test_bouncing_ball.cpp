@@ -1,0 +1,96 @@
+// Bouncing ball with Newton restitution e: apex heights e^(2k) h0, impact times of the analytic
+// sequence, rest without penetration for e = 0, energy never grows.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "engine/data.h"
+#include "engine/stages.h"
+#include "engine/step.h"
+#include "tests/support/models.h"
+#include "tests/support/tolerances.h"
+
+using namespace rubsim;
+
+namespace {
+
+struct Bounces {
+  std::vector<double> impact_t, apex_h;
+  double max_penetration = 0.0;
+  double max_energy_increase = 0.0;
+};
+
+Bounces drop(double h0, double e, IntegratorKind integrator, double dt, double t_end) {
+  Options o;
+  o.dt = dt;
+  o.t_end = t_end;
+  o.integrator = integrator;
+  const double R = 0.1;
+  const Model model = test::bouncing_ball(h0, e, o, R);
+  Data data = make_data(model);
+  evaluate_frames(model, data);
+  Bounces out;
+  double energy = kinetic_energy(model, data) + potential_energy(model, data);
+  double v_prev = data.u(1);
+  while (data.t < t_end - 0.5 * dt) {
+    step(model, data);
+    const double v = data.u(1);
+    const double y = data.q(1) - R;
+    if (v_prev < 0.0 && v > 0.0) out.impact_t.push_back(data.t - dt);
+    if (v_prev > 0.0 && v <= 0.0) out.apex_h.push_back(y + 0.5 * v * v / test::kG);
+    out.max_penetration = std::max(out.max_penetration, -y);
+    const double E = kinetic_energy(model, data) + potential_energy(model, data);
+    out.max_energy_increase = std::max(out.max_energy_increase, E - energy);
+    energy = E;
+    v_prev = v;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("bouncing ball: apex heights e^(2k) h0 and analytic impact times", "[physics][ball]") {
+  const double h0 = 1.0, e = 0.8, dt = 1e-4;
+  for (IntegratorKind integrator : {IntegratorKind::kMoreauJeanTheta, IntegratorKind::kMoreauMidpoint,
+                                    IntegratorKind::kHalfExplicit}) {
+    CAPTURE(to_string(integrator));
+    const Bounces b = drop(h0, e, integrator, dt, 3.0);
+    REQUIRE(b.apex_h.size() >= 5);
+    // Impact k happens at t_k = t_1 + sum_{i<k} 2 e^i v_1 / g, v_1 = sqrt(2 g h0).
+    const double v1 = std::sqrt(2.0 * test::kG * h0);
+    double t_expected = v1 / test::kG;
+    for (size_t k = 0; k < 5; ++k) {
+      CAPTURE(k);
+      CHECK(b.apex_h[k] == Approx(std::pow(e, 2.0 * (k + 1)) * h0).margin(tol::kBallApex));
+      CHECK(std::abs(b.impact_t[k] - t_expected) <= tol::kBallImpactSteps * dt * (k + 1));
+      t_expected += 2.0 * std::pow(e, k + 1) * v1 / test::kG;
+    }
+  }
+}
+
+TEST_CASE("bouncing ball: energy never grows", "[physics][ball]") {
+  for (double e : {0.0, 0.5, 1.0}) {
+    CAPTURE(e);
+    const Bounces b = drop(0.5, e, IntegratorKind::kMoreauJeanTheta, 1e-3, 2.0);
+    CHECK(b.max_energy_increase <= tol::kEnergyRoundoff);
+  }
+}
+
+TEST_CASE("bouncing ball: e = 0 comes to rest with bounded penetration", "[physics][ball]") {
+  const double dt = 1e-3;
+  Options o;
+  o.dt = dt;
+  const Model model = test::bouncing_ball(0.3, 0.0, o);
+  Data data = make_data(model);
+  double max_pen = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    step(model, data);
+    max_pen = std::max(max_pen, -(data.q(1) - 0.1));
+  }
+  // Rest: no velocity, resting on the plane, contact force = weight.
+  CHECK(std::abs(data.u(1)) <= 1e-9);
+  CHECK(std::abs(data.q(1) - 0.1) <= tol::kRestPenetration);
+  CHECK(max_pen <= tol::kRestPenetration);
+  const double la_N = data.La(0) / dt;
+  CHECK(la_N == Approx(1.0 * test::kG).epsilon(1e-9));
+}

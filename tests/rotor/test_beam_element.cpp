@@ -1,0 +1,193 @@
+// Element matrices of rotor/beam_element.h: symmetry and skew symmetry, rigid-body modes and the
+// sign convention of the rotations, and an oracle: Gauss quadrature of shape functions built here
+// from the DOF definitions (beta_x = -du_y/dz, beta_y = +du_x/dz).
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+
+#include "rotor/beam_element.h"
+#include "tests/support/tolerances.h"
+
+using rubsim::rotor::BeamElementProperties;
+using rubsim::rotor::ElementMatrix;
+using rubsim::rotor::kElementDofs;
+namespace rr = rubsim::rotor;
+namespace tol = rubsim::tol;
+
+namespace {
+
+using Row = Eigen::Matrix<double, 1, kElementDofs>;
+
+BeamElementProperties hollow_steel(double L) {
+  BeamElementProperties p;
+  p.L = L;
+  p.outer_diameter = 0.04;
+  p.inner_diameter = 0.01;
+  p.E = 2.1e11;
+  p.G = 8.08e10;
+  p.rho = 7850.0;
+  p.eta = 2e-4;
+  return p;
+}
+
+double rel_asym(const ElementMatrix& A) { return (A - A.transpose()).norm() / A.norm(); }
+double rel_sym(const ElementMatrix& A) { return (A + A.transpose()).norm() / A.norm(); }
+
+// Rigid motions of an element from z = 0 to z = L, node order (u_x, u_y, beta_x, beta_y, phi).
+Eigen::Matrix<double, kElementDofs, 5> rigid_modes(double L) {
+  Eigen::Matrix<double, kElementDofs, 5> R = Eigen::Matrix<double, kElementDofs, 5>::Zero();
+  R(0, 0) = R(5, 0) = 1.0;  // translation x
+  R(1, 1) = R(6, 1) = 1.0;  // translation y
+  // tilt about +x by 1 rad: u_y = -z, beta_x = 1
+  R(2, 2) = R(7, 2) = 1.0;
+  R(6, 2) = -L;
+  // tilt about +y by 1 rad: u_x = +z, beta_y = 1
+  R(3, 3) = R(8, 3) = 1.0;
+  R(5, 3) = L;
+  R(4, 4) = R(9, 4) = 1.0;  // torsion
+  return R;
+}
+
+// Shape functions built from the DOF definitions, at xi = z / L.
+struct Shape {
+  Row ux, uy, bx, by, phi;        // values
+  Row ux2, uy2, phi1;             // d2u/dz2 and dphi/dz
+};
+
+Shape shape(double L, double xi) {
+  // Hermite cubics for (w_a, w'_a, w_b, w'_b) and their z-derivatives.
+  const double H[4] = {1 - 3 * xi * xi + 2 * xi * xi * xi, L * (xi - 2 * xi * xi + xi * xi * xi),
+                       3 * xi * xi - 2 * xi * xi * xi, L * (-xi * xi + xi * xi * xi)};
+  const double H1[4] = {(-6 * xi + 6 * xi * xi) / L, 1 - 4 * xi + 3 * xi * xi,
+                        (6 * xi - 6 * xi * xi) / L, -2 * xi + 3 * xi * xi};
+  const double H2[4] = {(-6 + 12 * xi) / (L * L), (-4 + 6 * xi) / L, (6 - 12 * xi) / (L * L),
+                        (-2 + 6 * xi) / L};
+  Shape s;
+  s.ux.setZero();
+  s.uy.setZero();
+  s.bx.setZero();
+  s.by.setZero();
+  s.phi.setZero();
+  s.ux2.setZero();
+  s.uy2.setZero();
+  s.phi1.setZero();
+  for (int node = 0; node < 2; ++node) {
+    const int o = 5 * node;
+    const int h = 2 * node;  // H index of the node's value; h + 1 its slope
+    // u_x = H_w u_x + H_s du_x/dz, du_x/dz = beta_y.
+    s.ux(o + 0) = H[h];
+    s.ux(o + 3) = H[h + 1];
+    s.ux2(o + 0) = H2[h];
+    s.ux2(o + 3) = H2[h + 1];
+    s.by(o + 0) = H1[h];
+    s.by(o + 3) = H1[h + 1];
+    // u_y = H_w u_y + H_s du_y/dz, du_y/dz = -beta_x; beta_x = -du_y/dz.
+    s.uy(o + 1) = H[h];
+    s.uy(o + 2) = -H[h + 1];
+    s.uy2(o + 1) = H2[h];
+    s.uy2(o + 2) = -H2[h + 1];
+    s.bx(o + 1) = -H1[h];
+    s.bx(o + 2) = H1[h + 1];
+  }
+  s.phi(4) = 1 - xi;
+  s.phi(9) = xi;
+  s.phi1(4) = -1 / L;
+  s.phi1(9) = 1 / L;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("beam element: M, K, D_R symmetric; G, K_c, N_B skew", "[rotor][element]") {
+  for (double L : {0.01, 0.1, 0.7}) {
+    const BeamElementProperties p = hollow_steel(L);
+    CHECK(rel_asym(rr::mass_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_asym(rr::stiffness_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_asym(rr::internal_damping_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_sym(rr::gyroscopic_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_sym(rr::circulatory_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_sym(rr::angular_acceleration_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rr::angular_acceleration_e(p) == rr::gyroscopic_e(p));
+    // Mass positive definite.
+    Eigen::SelfAdjointEigenSolver<ElementMatrix> es(rr::mass_e(p));
+    CHECK(es.eigenvalues().minCoeff() > 0.0);
+  }
+}
+
+TEST_CASE("beam element: exactly the five rigid-body modes are in the null space of K",
+          "[rotor][element]") {
+  const double L = 0.2;
+  const BeamElementProperties p = hollow_steel(L);
+  const ElementMatrix K = rr::stiffness_e(p);
+  const auto R = rigid_modes(L);
+  for (int j = 0; j < 5; ++j) {
+    INFO("rigid mode " << j);
+    CHECK((K * R.col(j)).norm() <= tol::kRotorElementNullSpace * K.norm() * R.col(j).norm());
+    // Neither internal damping nor its circulatory part acts on a rigid motion.
+    CHECK((rr::circulatory_e(p) * R.col(j)).norm() <=
+          tol::kRotorElementNullSpace * rr::circulatory_e(p).norm() * R.col(j).norm());
+  }
+  // Rank 5: 10 DOFs minus 5 rigid motions.
+  Eigen::SelfAdjointEigenSolver<ElementMatrix> es(K);
+  const double lmax = es.eigenvalues().cwiseAbs().maxCoeff();
+  int zeros = 0;
+  for (int i = 0; i < kElementDofs; ++i) {
+    if (std::abs(es.eigenvalues()(i)) <= tol::kRotorElementNullSpace * lmax) ++zeros;
+  }
+  CHECK(zeros == 5);
+  // The sign convention: a tilt about +x with beta_x = +du_y/dz (the wrong sign) strains the beam.
+  Eigen::Matrix<double, kElementDofs, 1> wrong = R.col(2);
+  wrong(6) = +L;
+  CHECK((K * wrong).norm() > 1e-3 * K.norm() * wrong.norm());
+}
+
+TEST_CASE("beam element: matrices equal Gauss quadrature of the shape functions",
+          "[rotor][element]") {
+  const double L = 0.13;
+  const BeamElementProperties p = hollow_steel(L);
+  const rr::CrossSection c = rr::cross_section(p.outer_diameter, p.inner_diameter);
+  // 5-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 9 (the integrands are of
+  // degree <= 6).
+  const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                        0.9061798459386640};
+  const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                        0.4786286704993665, 0.2369268850561891};
+  ElementMatrix M = ElementMatrix::Zero(), K = ElementMatrix::Zero(), G = ElementMatrix::Zero(),
+                Kc = ElementMatrix::Zero();
+  for (int g = 0; g < 5; ++g) {
+    const Shape s = shape(L, 0.5 * (xg[g] + 1.0));
+    const double dz = 0.5 * wg[g] * L;
+    M += dz * (p.rho * c.A * (s.ux.transpose() * s.ux + s.uy.transpose() * s.uy) +
+               p.rho * c.I * (s.bx.transpose() * s.bx + s.by.transpose() * s.by) +
+               p.rho * c.I_p * s.phi.transpose() * s.phi);
+    K += dz * (p.E * c.I * (s.ux2.transpose() * s.ux2 + s.uy2.transpose() * s.uy2) +
+               p.G * c.I_p * s.phi1.transpose() * s.phi1);
+    // Gyroscopic moments of a spinning slice: J_p (beta_x row: +Omega beta_y', beta_y row:
+    // -Omega beta_x').
+    G += dz * p.rho * c.I_p * (s.bx.transpose() * s.by - s.by.transpose() * s.bx);
+    // Rotating Kelvin-Voigt damping: x-row +Omega eta E I u_y'', y-row -Omega eta E I u_x''.
+    Kc += dz * p.eta * p.E * c.I * (s.ux2.transpose() * s.uy2 - s.uy2.transpose() * s.ux2);
+  }
+  CHECK((rr::mass_e(p) - M).norm() <= tol::kRotorElementQuadrature * M.norm());
+  CHECK((rr::stiffness_e(p) - K).norm() <= tol::kRotorElementQuadrature * K.norm());
+  CHECK((rr::gyroscopic_e(p) - G).norm() <= tol::kRotorElementQuadrature * G.norm());
+  CHECK((rr::circulatory_e(p) - Kc).norm() <= tol::kRotorElementQuadrature * Kc.norm());
+  CHECK((rr::internal_damping_e(p) - p.eta * K).norm() <=
+        tol::kRotorElementQuadrature * p.eta * K.norm());
+}
+
+TEST_CASE("beam element: rigid-body mass and inertia of one element", "[rotor][element]") {
+  const double L = 0.3;
+  const BeamElementProperties p = hollow_steel(L);
+  const rr::CrossSection c = rr::cross_section(p.outer_diameter, p.inner_diameter);
+  const ElementMatrix M = rr::mass_e(p);
+  const auto R = rigid_modes(L);
+  const double m = p.rho * c.A * L;
+  CHECK(R.col(0).dot(M * R.col(0)) == Approx(m).epsilon(tol::kRotorElementQuadrature));
+  // Tilt about x through z = 0: int rho A z^2 dz + rho I L.
+  CHECK(R.col(2).dot(M * R.col(2)) ==
+        Approx(m * L * L / 3.0 + p.rho * c.I * L).epsilon(tol::kRotorElementQuadrature));
+  CHECK(R.col(4).dot(M * R.col(4)) == Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));
+  // Gyroscopic coupling of the two tilts: the polar inertia rho I_p L.
+  CHECK(R.col(2).dot(rr::gyroscopic_e(p) * R.col(3)) ==
+        Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));
+}
