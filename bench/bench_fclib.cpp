@@ -38,8 +38,8 @@ std::string data_dir() {
   return env ? env : RUBSIM_FCLIB_DIR;
 }
 
-void solve_to_accuracy(benchmark::State& state, const rubsim::ContactProblem& problem,
-                       double tol, int local_iterations, int max_iterations) {
+void solve_to_accuracy(benchmark::State& state, const rubsim::ContactProblem& problem, double tol,
+                       int local_iterations, int max_iterations) {
   rubsim::ProxOptions options;
   options.tol_fclib = tol;
   options.local_iterations = local_iterations;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         const rubsim::ContactProblem* problem = &problems[k];
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
           solve_to_accuracy(state, *problem, tol, local, max_iterations);
-        })->Unit(benchmark::kMillisecond);
+        })->Unit(benchmark::kMicrosecond);
       }
     }
   }

@@ -60,17 +60,18 @@ void validate_layout(const ContactProblem& problem) {
   for (int i = 0; i < static_cast<int>(problem.blocks.size()); ++i) {
     const ContactBlock& block = problem.blocks[i];
     if (block.offset != next_row) {
-      fail_block(i, block, "offset must be " + std::to_string(next_row) +
-                               " (blocks are contiguous from row 0), got " +
-                               std::to_string(block.offset));
+      fail_block(i, block,
+                 "offset must be " + std::to_string(next_row) +
+                     " (blocks are contiguous from row 0), got " + std::to_string(block.offset));
     }
     if (block.kind == BlockKind::kBilateral) {
       if (block.size < 1 || block.size > kMaxBilateralRows) {
         fail_block(i, block, "bilateral size must be in 1..6, got " + std::to_string(block.size));
       }
     } else if (block.size != block_rows(block.kind)) {
-      fail_block(i, block, "size must be " + std::to_string(block_rows(block.kind)) + ", got " +
-                               std::to_string(block.size));
+      fail_block(i, block,
+                 "size must be " + std::to_string(block_rows(block.kind)) + ", got " +
+                     std::to_string(block.size));
     }
     if (block.offset + block.size > m) {
       fail_block(i, block, "rows exceed the problem size m = " + std::to_string(m));
@@ -91,8 +92,9 @@ void validate(const ContactProblem& problem) {
     const bool friction =
         block.kind == BlockKind::kFriction2D || block.kind == BlockKind::kFriction3D;
     if (friction && !(std::isfinite(block.mu) && block.mu >= 0.0)) {
-      fail_block(i, block, "friction coefficient mu must be finite and >= 0, got " +
-                               std::to_string(block.mu));
+      fail_block(
+          i, block,
+          "friction coefficient mu must be finite and >= 0, got " + std::to_string(block.mu));
     }
   }
   for (int j = 0; j < problem.rows(); ++j) {

@@ -23,10 +23,10 @@ namespace rubsim {
 
 /// Kind of a block of rows in a ContactProblem; the size of the block follows from the kind.
 enum class BlockKind {
-  kBilateral,    ///< `size` rows (1..6) of equality constraints, La_B free     (P2)
-  kUnilateral,   ///< 1 row: frictionless Signorini / Newton impact          (P3)
-  kFriction2D,   ///< 2 rows: normal + one tangent (planar Coulomb interval)  (P3, P4)
-  kFriction3D,   ///< 3 rows: normal + two tangents (spatial Coulomb disk)    (P3, P4)
+  kBilateral,   ///< `size` rows (1..6) of equality constraints, La_B free     (P2)
+  kUnilateral,  ///< 1 row: frictionless Signorini / Newton impact          (P3)
+  kFriction2D,  ///< 2 rows: normal + one tangent (planar Coulomb interval)  (P3, P4)
+  kFriction3D,  ///< 3 rows: normal + two tangents (spatial Coulomb disk)    (P3, P4)
 };
 
 /// Number of rows a block of kind `kind` occupies; 0 for kBilateral, whose size the block gives.

@@ -108,8 +108,8 @@ Eigen::SparseMatrix<double> read_matrix(hid_t file, const std::string& path,
   const int m = read_int(file, path, group + "/m");
   const int n = read_int(file, path, group + "/n");
   const int nz = read_int(file, path, group + "/nz");
-  if (m < 0 || n < 0) fail(path, group + ": negative size " + std::to_string(m) + " x " +
-                                     std::to_string(n));
+  if (m < 0 || n < 0)
+    fail(path, group + ": negative size " + std::to_string(m) + " x " + std::to_string(n));
   const std::vector<int> p = read_array<int>(file, path, group + "/p");
   const std::vector<int> idx = read_array<int>(file, path, group + "/i");
   const std::vector<double> x = read_array<double>(file, path, group + "/x");
@@ -284,7 +284,8 @@ FclibLocal condense(const FclibGlobal& global) {
   lu.compute(M);
   if (lu.info() != Eigen::Success) {
     throw std::runtime_error("condense: the LU factorisation of M (" + std::to_string(M.rows()) +
-                             " x " + std::to_string(M.cols()) + ") failed: " + lu.lastErrorMessage());
+                             " x " + std::to_string(M.cols()) +
+                             ") failed: " + lu.lastErrorMessage());
   }
   const Eigen::SparseMatrix<double> Minv_H = lu.solve(global.H);
   const Eigen::VectorXd Minv_f = lu.solve(global.f);
@@ -301,8 +302,8 @@ ContactProblem to_contact_problem(const FclibLocal& local) {
   const Eigen::Index n = local.q.size();
   if (local.W.rows() != n || local.W.cols() != n) {
     throw std::invalid_argument("fclib problem: W is " + std::to_string(local.W.rows()) + " x " +
-                                std::to_string(local.W.cols()) + " but q has " +
-                                std::to_string(n) + " rows");
+                                std::to_string(local.W.cols()) + " but q has " + std::to_string(n) +
+                                " rows");
   }
   ContactProblem problem;
   problem.G = local.W;

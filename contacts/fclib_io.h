@@ -31,14 +31,14 @@ namespace rubsim {
 
 /// (F1) the local form as stored in /fclib_local.
 struct FclibLocal {
-  Eigen::SparseMatrix<double> W;     ///< n x n Delassus matrix, n = spacedim * contacts
-  Eigen::VectorXd q;                 ///< n free relative velocities
-  Eigen::VectorXd mu;                ///< one friction coefficient per contact [-]
-  int spacedim = 3;                  ///< 2 or 3 (0 in rubsim files with mixed block kinds)
+  Eigen::SparseMatrix<double> W;  ///< n x n Delassus matrix, n = spacedim * contacts
+  Eigen::VectorXd q;              ///< n free relative velocities
+  Eigen::VectorXd mu;             ///< one friction coefficient per contact [-]
+  int spacedim = 3;               ///< 2 or 3 (0 in rubsim files with mixed block kinds)
   /// Block layout stored by write_fclib_local() under /rubsim/blocks; empty for fclib's own
   /// files, whose layout follows from spacedim. mu then holds one entry per block.
   std::vector<ContactBlock> blocks;
-  std::string title;                 ///< /fclib_local/info/title, if stored
+  std::string title;  ///< /fclib_local/info/title, if stored
 };
 
 /// (F2) the global form as stored in /fclib_global.

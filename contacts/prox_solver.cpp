@@ -25,6 +25,7 @@ inline double row_product(const RowMajorMatrix& G, const Eigen::VectorXd& b,
   for (RowMajorMatrix::InnerIterator it(G, j); it; ++it) y += it.value() * La[it.index()];
   return y;
 }
+
 /// (Q1) on all rows, into y.
 void full_product(const ContactProblem& problem, const Eigen::VectorXd& La, Eigen::VectorXd& y) {
   for (int j = 0; j < problem.rows(); ++j) y[j] = row_product(problem.G, problem.b, La, j);
@@ -94,7 +95,7 @@ double visit_block(const ContactBlock& block, const ProxWorkspace& work, int loc
   double La_start[kMaxBlockRows];
   for (int c = 0; c < size; ++c) La_start[c] = La[c];
   double first_step = 0.0;
-  for (int sweep = 0; sweep < local_iterations; ++sweep) {
+  for (int local = 0; local < local_iterations; ++local) {
     double step = 0.0;
     switch (block.kind) {
       case BlockKind::kBilateral:
@@ -113,7 +114,8 @@ double visit_block(const ContactBlock& block, const ProxWorkspace& work, int loc
         add_column(work, o, size, 0, d_N, y);
         step = std::abs(d_N);
         if (block.kind == BlockKind::kFriction2D) {
-          const double d_T = prox_friction_2d(La[1] - r[1] * y[1], block.mu, La[0]) - La[1];  // (Q3)
+          // (Q3)
+          const double d_T = prox_friction_2d(La[1] - r[1] * y[1], block.mu, La[0]) - La[1];
           La[1] += d_T;
           add_column(work, o, size, 1, d_T, y);
           step = std::max(step, std::abs(d_T));
@@ -131,7 +133,7 @@ double visit_block(const ContactBlock& block, const ProxWorkspace& work, int loc
         break;
       }
     }
-    if (sweep == 0) first_step = step;
+    if (local == 0) first_step = step;
     if (!(step > kLocalRelativeStep * first_step)) break;
   }
   double change = 0.0;
@@ -234,8 +236,7 @@ void ProxWorkspace::resize(int m) {
   G_ii.setZero(m, 6);
 }
 
-double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La,
-                    ProxWorkspace& work) {
+double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La, ProxWorkspace& work) {
   ensure_sized(problem, work);
   const Eigen::VectorXd& y = work.y;
   full_product(problem, La, work.y);

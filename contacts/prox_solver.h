@@ -80,8 +80,8 @@ enum class SolveStatus { kConverged, kMaxIterations, kDiverged };
 struct SolveStats {
   SolveStatus status = SolveStatus::kConverged;
   int iterations = 0;
-  double residual = 0.0;   ///< law_residual at exit
-  double change = 0.0;     ///< last |La^{k+1} - La^k|_inf [N s]
+  double residual = 0.0;  ///< law_residual at exit
+  double change = 0.0;    ///< last |La^{k+1} - La^k|_inf [N s]
   double fclib_error = std::numeric_limits<double>::quiet_NaN();  ///< (Q6) at exit if tol_fclib > 0
   int tiny_diagonal_rows = 0;  ///< active rows that used the degenerate-diagonal rule
 };
@@ -103,8 +103,7 @@ struct ProxWorkspace {
 /// natural map La - prox(La - y) with r = 1 (zero exactly at a solution of (P1)-(P4)), inactive
 /// blocks contribute |La|. Units of La times 1/r: used with r = 1 it mixes [N s] and [m/s]
 /// consistently only for a scaled problem, so solvers report it next to the change of La.
-double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La,
-                    ProxWorkspace& work);
+double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La, ProxWorkspace& work);
 
 /// (Q5), (Q6): the accuracy measure of Siconos and fclib, dimensionless. 0 at a solution.
 /// La: m [N s]. Allocates nothing once work is sized for the problem.

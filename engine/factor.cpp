@@ -18,9 +18,6 @@ struct SparseFactor::Impl {
   bool common_started = false;
   cholmod_sparse* A = nullptr;
   cholmod_factor* L = nullptr;
-  cholmod_dense* X = nullptr;
-  cholmod_dense* Y = nullptr;
-  cholmod_dense* E = nullptr;
   std::vector<double> b_buffer;
   // UMFPACK
   std::vector<int> Ap, Ai;
@@ -38,9 +35,6 @@ struct SparseFactor::Impl {
     if (common_started) {
       if (A) cholmod_free_sparse(&A, &common);
       if (L) cholmod_free_factor(&L, &common);
-      if (X) cholmod_free_dense(&X, &common);
-      if (Y) cholmod_free_dense(&Y, &common);
-      if (E) cholmod_free_dense(&E, &common);
       cholmod_finish(&common);
       common_started = false;
     }
@@ -90,6 +84,12 @@ void SparseFactor::analyze(const Eigen::SparseMatrix<double>& A_in, bool symmetr
     cholmod_start(&s.common);
     s.common_started = true;
     s.common.print = 0;
+    // Leave the factor as a packed simplicial LL^T so that solve() can run its own triangular
+    // sweeps: cholmod_solve2 allocates temporaries on every call.
+    s.common.final_ll = 1;
+    s.common.final_super = 0;
+    s.common.final_pack = 1;
+    s.common.final_monotonic = 1;
     int nnz_lower = 0;
     for (int col = 0; col < A.outerSize(); ++col)
       for (Eigen::SparseMatrix<double>::InnerIterator it(A, col); it; ++it)
@@ -123,7 +123,7 @@ void SparseFactor::factorize(const Eigen::SparseMatrix<double>& A_in) {
   if (s.symmetric) {
     s.copy_lower(A);
     cholmod_factorize(s.A, s.L, &s.common);
-    if (s.common.status != CHOLMOD_OK || s.L->minor < s.L->n)
+    if (s.common.status != CHOLMOD_OK || s.L->minor < s.L->n || !s.L->is_ll || s.L->is_super)
       throw std::runtime_error(s.owner + ": iteration matrix is not positive definite (CHOLMOD "
                                "stopped at column " + std::to_string(s.L->minor) + " of " +
                                std::to_string(s.n) + ")");
@@ -141,19 +141,23 @@ void SparseFactor::factorize(const Eigen::SparseMatrix<double>& A_in) {
 void SparseFactor::solve(const double* b, double* x) {
   Impl& s = *impl_;
   if (s.symmetric) {
-    std::memcpy(s.b_buffer.data(), b, sizeof(double) * s.n);
-    cholmod_dense B{};
-    B.nrow = B.ncol = 0;
-    B.nrow = static_cast<size_t>(s.n);
-    B.ncol = 1;
-    B.nzmax = static_cast<size_t>(s.n);
-    B.d = static_cast<size_t>(s.n);
-    B.x = s.b_buffer.data();
-    B.z = nullptr;
-    B.xtype = CHOLMOD_REAL;
-    B.dtype = CHOLMOD_DOUBLE;
-    cholmod_solve2(CHOLMOD_A, s.L, &B, nullptr, &s.X, nullptr, &s.Y, &s.E, &s.common);
-    std::memcpy(x, s.X->x, sizeof(double) * s.n);
+    // A(p, p) = L L^T:  x(p) = L^-T L^-1 b(p), L packed by columns, diagonal first.
+    const int* perm = static_cast<const int*>(s.L->Perm);
+    const int* Lp = static_cast<const int*>(s.L->p);
+    const int* Li = static_cast<const int*>(s.L->i);
+    const double* Lx = static_cast<const double*>(s.L->x);
+    double* z = s.b_buffer.data();
+    for (int k = 0; k < s.n; ++k) z[k] = b[perm[k]];
+    for (int j = 0; j < s.n; ++j) {
+      z[j] /= Lx[Lp[j]];
+      for (int k = Lp[j] + 1; k < Lp[j + 1]; ++k) z[Li[k]] -= Lx[k] * z[j];
+    }
+    for (int j = s.n - 1; j >= 0; --j) {
+      double v = z[j];
+      for (int k = Lp[j] + 1; k < Lp[j + 1]; ++k) v -= Lx[k] * z[Li[k]];
+      z[j] = v / Lx[Lp[j]];
+    }
+    for (int k = 0; k < s.n; ++k) x[perm[k]] = z[k];
   } else {
     umfpack_di_wsolve(UMFPACK_A, s.Ap.data(), s.Ai.data(), s.Ax.data(), s.x_buffer.data(), b,
                       s.numeric, s.control, s.info, s.Wi.data(), s.W.data());

@@ -1,6 +1,7 @@
 // Sparse factorisation of an iteration matrix Mhat (S3), reused across steps.
 //
-// Symmetric positive definite Mhat: CHOLMOD (supernodal or simplicial LL^T, chosen by CHOLMOD).
+// Symmetric positive definite Mhat: CHOLMOD analysis (fill-reducing ordering) and factorisation
+// into a packed simplicial LL^T; the triangular sweeps of solve() run on that factor in place.
 // Unsymmetric Mhat (gyroscopic or circulatory terms): UMFPACK LU.
 // analyze() runs the symbolic analysis once per sparsity pattern; factorize() the numeric
 // factorisation when the values change; solve() allocates nothing after its first call.

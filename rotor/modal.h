@@ -11,7 +11,9 @@
 //        forces at physical nodes enter as T^T f, displacements leave as T q_r [T 2.51, 2.52]
 //   (A3) Campbell diagram: eigenvalues s of M s^2 + (D + Omega G) s + (K + Omega K_c) = 0 from
 //        the first-order form  [0 E; -M^-1 (K + Omega K_c)  -M^-1 (D + Omega G)] (x; s x) = s (x; s x),
-//        damped frequency omega = Im s > 0, damping ratio zeta = -Re s / |s|
+//        damped frequency omega = Im s > 0, damping ratio zeta = -Re s / |s|, modes ordered by
+//        |s|; solved in the complete standing-mode basis (a similarity transformation of the
+//        nodal problem, much better conditioned)
 //   (A4) whirl of a mode x (time dependence e^{i omega t}, omega > 0) from the orbit of the node
 //        translations X = x_ux, Y = x_uy: z = u_x + i u_y = (X + iY)/2 e^{i omega t}
 //        + conj(X - iY)/2 e^{-i omega t}; forward (with the spin, +z) when
@@ -73,7 +75,7 @@ ReducedRotor reduce_modal(const Rotor& rotor, int n_bending, int n_torsion,
 enum class Whirl { kForward, kBackward, kNone };  ///< kNone: planar, standing or torsional
 
 struct CampbellOptions {
-  int n_modes = 6;             ///< tracks: the lowest n_modes damped frequencies at the first speed
+  int n_modes = 6;             ///< tracks: the n_modes lowest |s| at the first speed
   double omega_min = 1e-3;     ///< [rad/s] eigenvalues with Im s below are not tracked (overdamped);
                                ///< rigid-body modes (|s| at round-off level) never are
   int whirl_node = -1;         ///< node whose orbit decides the whirl; -1: all nodes together
@@ -91,7 +93,7 @@ struct CampbellTrack {
 
 struct CampbellDiagram {
   std::vector<double> speeds;         ///< spin speeds Omega [rad/s]
-  std::vector<CampbellTrack> tracks;  ///< ordered by frequency at the first speed
+  std::vector<CampbellTrack> tracks;  ///< ordered by |s| at the first speed
 };
 
 /// (A3-A5) Campbell diagram of the full rotor. Throws std::invalid_argument for empty or

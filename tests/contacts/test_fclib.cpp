@@ -1,8 +1,6 @@
 // fclib problem files (contacts/fclib_io.h): every file is read, the condensation of the global
 // files matches Siconos' local form, a written problem reads back bit for bit, and Gauss-Seidel
 // reaches the Siconos accuracy 1e-8 on the problems where Siconos' NSGS does. Keyed by file name.
-#include "contacts/fclib_io.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "contacts/fclib_io.h"
 #include "contacts/prox.h"
 #include "contacts/prox_solver.h"
 #include "tests/support/tolerances.h"
@@ -57,7 +56,8 @@ ProxOptions fclib_options(double tol, int max_iterations) {
 }
 
 std::string temp_file(const std::string& stem) {
-  return (std::filesystem::temp_directory_path() / ("rubsim-test-fclib-" + stem + ".hdf5")).string();
+  return (std::filesystem::temp_directory_path() / ("rubsim-test-fclib-" + stem + ".hdf5"))
+      .string();
 }
 
 }  // namespace
@@ -196,7 +196,8 @@ TEST_CASE("spheres-in-a-box: Gauss-Seidel stays finite and its error decreases",
   double previous = error_0;
   for (const int iterations : {100, 1000}) {
     La.setZero();
-    const SolveStats stats = rubsim::solve_prox(problem, fclib_options(1e-12, iterations), La, work);
+    const SolveStats stats =
+        rubsim::solve_prox(problem, fclib_options(1e-12, iterations), La, work);
     INFO(iterations << " iterations: error " << stats.fclib_error << " from " << error_0);
     REQUIRE(stats.status != SolveStatus::kDiverged);
     REQUIRE(La.allFinite());

@@ -1,12 +1,11 @@
 // Properties of the projections (X1)-(X4) of contacts/prox.h over many seeded points: feasible,
 // idempotent, identity inside the set, the variational inequality of a projection, and a
 // brute-force projection as oracle for the disk and the cone.
-#include "contacts/prox.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
+#include "contacts/prox.h"
 #include "tests/support/tolerances.h"
 
 namespace {
@@ -115,11 +114,11 @@ TEST_CASE("prox_normal: projection onto [0, inf)", "[contacts][prox]") {
   for (int s = 0; s < kSamples; ++s) {
     const double x = u(rng);
     const double p = rubsim::prox_normal(x);
-    REQUIRE(p >= 0.0);                                 // feasible
-    REQUIRE(rubsim::prox_normal(p) == p);              // idempotent
-    if (x >= 0.0) REQUIRE(p == x);                     // identity inside
-    const double z = std::abs(u(rng));                 // any z >= 0
-    REQUIRE((x - p) * (z - p) <= kProx);               // variational inequality
+    REQUIRE(p >= 0.0);                     // feasible
+    REQUIRE(rubsim::prox_normal(p) == p);  // idempotent
+    if (x >= 0.0) REQUIRE(p == x);         // identity inside
+    const double z = std::abs(u(rng));     // any z >= 0
+    REQUIRE((x - p) * (z - p) <= kProx);   // variational inequality
   }
   REQUIRE(std::isnan(rubsim::prox_normal(std::nan(""))));
 }
@@ -179,11 +178,11 @@ TEST_CASE("project_coulomb_cone: projection onto the second-order cone", "[conta
     const double mu = s < 50 ? 0.0 : mu_dist(rng);  // mu = 0: the cone is the ray x_T = 0
     const Eigen::Vector3d p = rubsim::project_coulomb_cone(x, mu);
     const double scale = kProx * (1.0 + x.norm());
-    REQUIRE(p[0] >= 0.0);                                             // feasible
+    REQUIRE(p[0] >= 0.0);  // feasible
     REQUIRE(std::hypot(p[1], p[2]) <= mu * p[0] + scale);
     REQUIRE((rubsim::project_coulomb_cone(p, mu) - p).norm() <= scale);  // idempotent
     const Eigen::Vector3d z = random_in_cone(rng, mu);
-    REQUIRE((x - p).dot(z - p) <= scale * (1.0 + z.norm()));          // variational inequality
+    REQUIRE((x - p).dot(z - p) <= scale * (1.0 + z.norm()));  // variational inequality
     // Moreau: x - P(x) is orthogonal to P(x) (the cone is a cone)
     REQUIRE(std::abs((x - p).dot(p)) <= scale * (1.0 + x.norm()));
   }

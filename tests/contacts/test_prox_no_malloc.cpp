@@ -5,8 +5,8 @@
 // (tests/contacts/CMakeLists.txt), so any Eigen allocation while set_is_malloc_allowed(false)
 // aborts; a replaced global operator new counts every other heap allocation (std::vector,
 // std::string).
-#include <catch2/catch.hpp>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <new>

@@ -1,7 +1,5 @@
 // Prox Gauss-Seidel and Jacobi (contacts/prox_solver.h) on small problems with closed-form or
 // manufactured solutions, their agreement, warm start, and the statuses of failed solves.
-#include "contacts/prox_solver.h"
-
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "contacts/prox.h"
+#include "contacts/prox_solver.h"
 #include "tests/support/tolerances.h"
 
 namespace {
@@ -81,15 +80,15 @@ void require_laws(const ContactProblem& problem, const Eigen::VectorXd& La, doub
       REQUIRE(y.segment(o, block.size).norm() <= tol);  // joint closed
       continue;
     }
-    REQUIRE(La[o] >= 0.0);              // contact pushes, never pulls
-    REQUIRE(y[o] >= -tol);              // no approach after the step
+    REQUIRE(La[o] >= 0.0);                   // contact pushes, never pulls
+    REQUIRE(y[o] >= -tol);                   // no approach after the step
     REQUIRE(std::abs(La[o] * y[o]) <= tol);  // force only while closed
     if (block.kind == BlockKind::kUnilateral) continue;
     const int nT = block.size - 1;
     const Eigen::VectorXd La_T = La.segment(o + 1, nT);
     const Eigen::VectorXd y_T = y.segment(o + 1, nT);
     REQUIRE(La_T.norm() <= block.mu * La[o] + tol);  // inside the friction cone
-    if (y_T.norm() > 1e-6) {                        // sliding: maximal dissipation
+    if (y_T.norm() > 1e-6) {                         // sliding: maximal dissipation
       const Eigen::VectorXd expected = -block.mu * La[o] * y_T / y_T.norm();
       REQUIRE((La_T - expected).norm() <= tol * 1e3);
     }
@@ -176,7 +175,8 @@ Manufactured manufactured_problem(std::mt19937& rng, int friction_blocks, double
   Eigen::MatrixXd G = random_spd(rng, m, coupling);
   for (const ContactBlock& block : blocks) {
     G.block(block.offset, block.offset, block.size, block.size) +=
-        intra * (random_spd(rng, block.size, 1.0) - Eigen::MatrixXd::Identity(block.size, block.size));
+        intra *
+        (random_spd(rng, block.size, 1.0) - Eigen::MatrixXd::Identity(block.size, block.size));
   }
   Manufactured result{make_problem(G, y - G * La, blocks), La};
   return result;
@@ -187,9 +187,9 @@ Manufactured manufactured_problem(std::mt19937& rng, int friction_blocks, double
 TEST_CASE("single unilateral contact: La_N = max(0, -b / G)", "[contacts][solver]") {
   for (const ProxMethod method : {ProxMethod::kGaussSeidel, ProxMethod::kJacobi}) {
     for (const double b : {-2.0, -1e-3, 0.0, 1.0}) {
-      const ContactProblem problem = make_problem(Eigen::MatrixXd::Constant(1, 1, 4.0),
-                                                  Eigen::VectorXd::Constant(1, b),
-                                                  {make_block(BlockKind::kUnilateral, 0, 1)});
+      const ContactProblem problem =
+          make_problem(Eigen::MatrixXd::Constant(1, 1, 4.0), Eigen::VectorXd::Constant(1, b),
+                       {make_block(BlockKind::kUnilateral, 0, 1)});
       const Eigen::VectorXd La = solve(problem, tight(method));
       REQUIRE(La[0] == Approx(std::max(0.0, -b / 4.0)).margin(kAnalytic));
     }
@@ -238,8 +238,7 @@ TEST_CASE("planar friction with normal-tangent coupling slides in closed form",
   Eigen::Matrix2d G;
   G << a, c, c, d;
   const Eigen::Vector2d b(-1.0, 2.0);
-  const ContactProblem problem =
-      make_problem(G, b, {make_block(BlockKind::kFriction2D, 0, 2, mu)});
+  const ContactProblem problem = make_problem(G, b, {make_block(BlockKind::kFriction2D, 0, 2, mu)});
   for (const ProxMethod method : {ProxMethod::kGaussSeidel, ProxMethod::kJacobi}) {
     const Eigen::VectorXd La = solve(problem, tight(method));
     const double La_N = -b[0] / (a - c * mu);
@@ -280,8 +279,7 @@ TEST_CASE("mixed problem: manufactured solution of every block kind and state",
   }
 }
 
-TEST_CASE("Gauss-Seidel and Jacobi agree on random problems with friction",
-          "[contacts][solver]") {
+TEST_CASE("Gauss-Seidel and Jacobi agree on random problems with friction", "[contacts][solver]") {
   std::mt19937 rng(11);
   for (int seed = 0; seed < 5; ++seed) {
     const Manufactured m = manufactured_problem(rng, 8, 0.3);
@@ -312,8 +310,7 @@ TEST_CASE("warm start from the solution converges in one iteration", "[contacts]
   }
 }
 
-TEST_CASE("non-convergence is reported with statistics, never as a result",
-          "[contacts][solver]") {
+TEST_CASE("non-convergence is reported with statistics, never as a result", "[contacts][solver]") {
   std::mt19937 rng(17);
   const Manufactured m = manufactured_problem(rng, 6, 2.0);
   ProxOptions options = tight();
