@@ -15,6 +15,8 @@ add_library(rubsim_engine
   contact_solve.cpp
   integrator.cpp
   step.cpp
+  output.cpp
+  simulate.cpp
 )
 target_link_libraries(rubsim_engine PUBLIC rubsim_contact_kernels rubsim_h5 Eigen3::Eigen
                       PRIVATE rubsim_suitesparse rubsim_flags)

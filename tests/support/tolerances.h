@@ -77,21 +77,55 @@ constexpr double kFreeBodyEnergy = 1e-3;
 constexpr double kRollingSpeed = 1e-3;
 
 // ---- rotor -------------------------------------------------------------------------------------
-/// Placeholder values; calibrated below.
+/// Symmetry of M, K, D and skew symmetry of G, K_c, N_B, relative to the Frobenius norm: exact by
+/// construction (measured 0); 1e-14 allows a few ulps if the assembly order changes.
 constexpr double kRotorElementSymmetry = 1e-14;
+/// |K t| / (|K| |t|) for rigid motions t, and the zero-eigenvalue test of K_e: measured <= 2e-17;
+/// 1e-12 is far below the smallest elastic eigenvalue ratio of the test elements (~1e-6).
 constexpr double kRotorElementNullSpace = 1e-12;
-constexpr double kRotorElementQuadrature = 1e-12;
+/// Element matrices against 5-point Gauss quadrature of the shape functions (exact for the
+/// degree <= 6 integrands), relative: measured <= 2e-16; 1e-13 for round-off of other lengths.
+constexpr double kRotorElementQuadrature = 1e-13;
+/// Rigid-body mass, rotary and polar inertia of the assembled shaft, relative: measured 0 at the
+/// 10 digits Catch prints (sums of ~100 terms); 1e-12.
 constexpr double kRotorAssembly = 1e-12;
+/// Unbalance force against -m a_cm by central differences with h = 1e-5 s: truncation
+/// h^2 Omega^2 / 12 ~ 2e-7; measured <= 5e-7; 1e-5.
 constexpr double kRotorFiniteDifference = 1e-5;
+/// Quantities equal by symmetry (x and y planes of an isotropic beam, the forward circular
+/// unbalance orbit), relative: measured 0 at printed precision; 1e-10.
 constexpr double kRotorRoundOff = 1e-10;
+/// Beam and torsion frequencies against the analytic values with 16..64 elements: the 0.1 % the
+/// validation asks for; measured <= 4.0e-4 (torsion mode 2 with 64 linear elements, error
+/// (k h)^2 / 24), bending <= 2e-5.
 constexpr double kRotorBeamFrequency = 1e-3;
+/// Observed convergence order log2(e_h / e_h/2) against the theory (4 for Hermite bending with
+/// consistent mass, 2 for linear torsion): measured 4.04 and 2.0005; 0.3 rejects the wrong order.
 constexpr double kRotorConvergenceOrder = 0.3;
+/// Lumped-mass analytic results (Jeffcott, overhung disk, internal-damping roots) for shafts of
+/// density 1e-3 kg/m^3 (shaft mass ~1e-8 of the disk): measured <= 2.2e-7 (eigensolver round-off
+/// in the first-order form); 1e-6.
 constexpr double kRotorMasslessShaft = 1e-6;
+/// Spinning pinned-pinned Rayleigh shaft, 48 elements, against the exact whirl frequencies: the
+/// 1e-5 of the validation; measured 1.8e-8.
 constexpr double kRotorRayleighShaft = 1e-5;
-constexpr double kRotorCriticalSpeed = 1e-3;
+/// Campbell synchronous critical speed (41 speeds, linear interpolation) against the peak of the
+/// unbalance response (golden section to 1e-6, damping ratio ~0.5 % shifts the peak by ~zeta^2):
+/// measured 7.6e-6; 1e-4.
+constexpr double kRotorCriticalSpeed = 1e-4;
+/// Reduction with all modes (a similarity transformation) against the full model, and the
+/// reduced M = E, K = diag(omega^2): measured <= 8e-13; 1e-9.
 constexpr double kRotorReductionExact = 1e-9;
+/// Reduction to 4 bending modes per plane + 1 torsion: the two lowest bending modes at up to
+/// 800 rad/s and a forced response below the cut-off, relative to the full model: measured
+/// <= 5.1e-4 (gyroscopic and damping coupling to the truncated modes, a physical error of the
+/// reduction, not round-off); 1e-3.
 constexpr double kRotorReductionTruncated = 1e-3;
+/// Rig rotors against the measured standing frequencies [T Tables 3.1, 3.2] ("approx." values):
+/// after calibrating the bearing mounting (2 parameters, 5 frequencies, rotor/README.md) the
+/// largest error is 5.5 % (12 mm shaft, 3rd mode); 7 %.
 constexpr double kRotorRigFrequency = 0.07;
+/// Rig frequencies at 20 mm and 5 mm elements: measured <= 2.4e-7; 1e-4.
 constexpr double kRotorRigMesh = 1e-4;
 
 }  // namespace rubsim::tol

@@ -1,0 +1,141 @@
+#include "engine/output.h"
+
+#include <algorithm>
+
+#include "engine/stages.h"
+
+namespace rubsim {
+
+namespace {
+
+std::vector<std::string> body_labels(const Body& b) {
+  std::vector<std::string> l{"time"};
+  switch (b.kind) {
+    case BodyKind::kPlanar:
+      l.insert(l.end(), {"x [m]", "y [m]", "phi [rad]", "vx [m/s]", "vy [m/s]", "omega [rad/s]"});
+      break;
+    case BodyKind::kSpatial:
+      l.insert(l.end(), {"x [m]", "y [m]", "z [m]", "p_w [-]", "p_x [-]", "p_y [-]", "p_z [-]",
+                         "vx [m/s]", "vy [m/s]", "vz [m/s]", "omega_x (body) [rad/s]",
+                         "omega_y (body) [rad/s]", "omega_z (body) [rad/s]"});
+      break;
+    case BodyKind::kLinear:
+      for (int i = 0; i < b.nq; ++i) l.push_back("q[" + std::to_string(i) + "] [-]");
+      for (int i = 0; i < b.nu; ++i) l.push_back("u[" + std::to_string(i) + "] [-]");
+      break;
+  }
+  return l;
+}
+
+double row_velocity(const ConstraintRow& row, const Eigen::VectorXd& u) {
+  double gd = row.w;
+  for (int k = 0; k < row.ndof; ++k) gd += row.W[k] * u(row.dof[k]);
+  return gd;
+}
+
+}  // namespace
+
+Output::Output(const Model& model, const std::string& path) : writer_(path) {
+  const Options& o = model.options;
+  writer_.set_attribute("", "rubsim model", model.description);
+  writer_.set_attribute("", "integrator", to_string(o.integrator));
+  writer_.set_attribute("", "dt [s]", o.dt);
+  writer_.set_attribute("", "theta", o.theta);
+  writer_.set_attribute("", "t_end [s]", o.t_end);
+  writer_.set_attribute("", "output interval [s]", o.output_interval);
+  writer_.create_group("objects", "bodies: positions q and velocities u");
+  writer_.create_group("links", "contacts and joints: gaps, relative velocities, impulses, forces");
+  writer_.create_group("observers", "derived quantities");
+  size_t width = 0;
+  for (const Body& b : model.bodies) {
+    const auto labels = body_labels(b);
+    width = std::max(width, labels.size());
+    body_series_.push_back(writer_.add_series("objects/" + b.name,
+                                              std::string(to_string(b.kind)) + " body", labels));
+  }
+  const char* t_names[2] = {"T1", "T2"};
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    const Contact& k = model.contacts[c];
+    const int nt = model.contact_rows[c] - 1;
+    std::vector<std::string> l{"time", "g_N [m]", "gd_N [m/s]"};
+    for (int i = 0; i < nt; ++i) l.push_back(std::string("gd_") + t_names[i] + " [m/s]");
+    l.push_back("La_N (impulse) [N s]");
+    for (int i = 0; i < nt; ++i) l.push_back(std::string("La_") + t_names[i] + " (impulse) [N s]");
+    l.push_back("la_N (average force La_N/dt) [N]");
+    for (int i = 0; i < nt; ++i)
+      l.push_back(std::string("la_") + t_names[i] + " (average force La_" + t_names[i] + "/dt) [N]");
+    l.push_back("active [-]");
+    width = std::max(width, l.size());
+    contact_series_.push_back(writer_.add_series(
+        "links/" + k.name, std::string(to_string(k.kind)) + " contact, mu = " + std::to_string(k.mu) +
+                               ", e = " + std::to_string(k.e), l));
+  }
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const Joint& k = model.joints[j];
+    const int n = model.joint_rows[j];
+    std::vector<std::string> l{"time"};
+    for (int i = 0; i < n; ++i) l.push_back("g_B[" + std::to_string(i) + "] [m or rad]");
+    for (int i = 0; i < n; ++i) l.push_back("La_B[" + std::to_string(i) + "] (impulse) [N s or N m s]");
+    for (int i = 0; i < n; ++i) l.push_back("la_B[" + std::to_string(i) + "] (average force) [N or N m]");
+    width = std::max(width, l.size());
+    joint_series_.push_back(writer_.add_series("links/" + k.name,
+                                               std::string(to_string(k.kind)) + " joint", l));
+  }
+  energy_series_ = writer_.add_series("observers/energy", "mechanical energy",
+                                      {"time", "kinetic [J]", "potential [J]", "total [J]"});
+  solver_series_ = writer_.add_series(
+      "solver", "contact solver statistics of the last step before each row",
+      {"time", "iterations [-]", "residual [-]", "change of La [N s]",
+       "status [0 converged, 1 max iterations, 2 diverged]", "active contacts [-]",
+       "max penetration [m]", "max joint violation [m or rad]", "correction iterations [-]",
+       "retried [-]"});
+  row_.assign(std::max<size_t>(width, 16), 0.0);
+  writer_.start_swmr();
+}
+
+void Output::write(const Model& model, Data& data) {
+  double* r = row_.data();
+  const double dt = model.options.dt;
+  for (size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
+    r[0] = data.t;
+    std::copy_n(data.q.data() + b.q_offset, b.nq, r + 1);
+    std::copy_n(data.u.data() + b.u_offset, b.nu, r + 1 + b.nq);
+    writer_.append(body_series_[i], r, 1 + b.nq + b.nu);
+  }
+  for (size_t c = 0; c < model.contacts.size(); ++c) {
+    const int first = model.contact_row[c], n = model.contact_rows[c];
+    int k = 0;
+    r[k++] = data.t;
+    r[k++] = data.g_end(first);
+    for (int i = 0; i < n; ++i) r[k++] = row_velocity(data.rows[static_cast<size_t>(first + i)], data.u);
+    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i);
+    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i) / dt;
+    r[k++] = data.active[c];
+    writer_.append(contact_series_[c], r, k);
+  }
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const int first = model.joint_row[j], n = model.joint_rows[j];
+    int k = 0;
+    r[k++] = data.t;
+    for (int i = 0; i < n; ++i) r[k++] = data.g_end(first + i);
+    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i);
+    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i) / dt;
+    writer_.append(joint_series_[j], r, k);
+  }
+  const double T = kinetic_energy(model, data), V = potential_energy(model, data);
+  r[0] = data.t;
+  r[1] = T;
+  r[2] = V;
+  r[3] = T + V;
+  writer_.append(energy_series_, r, 4);
+  const StepStats& s = data.step_stats;
+  const double stats[10] = {data.t, static_cast<double>(s.solve.iterations), s.solve.residual,
+                            s.solve.change, static_cast<double>(s.solve.status),
+                            static_cast<double>(s.active_contacts), s.max_penetration,
+                            s.max_joint_violation, static_cast<double>(s.correction.iterations),
+                            s.retried ? 1.0 : 0.0};
+  writer_.append(solver_series_, stats, 10);
+}
+
+}  // namespace rubsim

@@ -1,0 +1,40 @@
+// (S11) HDF5 time histories in the h5plotserie layout (docs/hdf5-layout.md).
+//
+//   objects/<body>      time, q, u                              per output row
+//   links/<contact>     time, g_N, gd (after the step), La (impulse over the step) [N s],
+//                       la = La/dt (average force) [N], active
+//   links/<joint>       time, g_B, La_B [N s], la_B [N]
+//   observers/energy    time, kinetic, potential, total [J]
+//   solver              time, iterations, residual, change, status, active contacts,
+//                       max penetration, max joint violation, correction iterations, retried
+// The root carries the model description (e.g. the scenario text) and the options.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/data.h"
+#include "engine/h5_series.h"
+#include "engine/model.h"
+
+namespace rubsim {
+
+class Output {
+ public:
+  /// Creates the file and every series (allocates). Throws std::runtime_error naming the file.
+  Output(const Model& model, const std::string& path);
+  /// One row per element at the current state (no allocation).
+  void write(const Model& model, Data& data);
+  void flush() { writer_.flush(); }
+  void close() { writer_.close(); }
+  const std::string& path() const { return writer_.path(); }
+
+ private:
+  H5Writer writer_;
+  std::vector<int> body_series_, contact_series_, joint_series_;
+  int energy_series_ = -1, solver_series_ = -1;
+  std::vector<double> row_;
+};
+
+}  // namespace rubsim

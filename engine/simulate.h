@@ -1,0 +1,40 @@
+// The run loop: steps from t0 to t_end, writes output rows every output_every steps, flushes the
+// file every flush_interval of simulated time, reports progress on stderr, returns a summary.
+#pragma once
+
+#include <string>
+
+#include "engine/data.h"
+#include "engine/model.h"
+
+namespace rubsim {
+
+struct RunOptions {
+  std::string output_path;          ///< HDF5 file; empty: no file
+  bool progress = false;            ///< progress lines on stderr
+  double progress_interval = 2.0;   ///< wall-clock seconds between progress lines
+};
+
+/// Totals of a run, printed at its end.
+struct RunSummary {
+  long steps = 0;
+  double t_end = 0.0;               ///< simulated time reached [s]
+  double wall_time = 0.0;           ///< [s]
+  long solver_iterations = 0;
+  int max_solver_iterations = 0;
+  long nonconverged_steps = 0;
+  long factorisations = 0;
+  double max_penetration = 0.0;     ///< [m]
+  double max_joint_violation = 0.0; ///< [m or rad]
+  long output_rows = 0;
+};
+
+/// Runs the model from data's state to model.options.t_end. Throws SolverError (kStop policy),
+/// std::runtime_error for output trouble, and a std::runtime_error naming the time if the state
+/// becomes non-finite.
+RunSummary simulate(const Model& model, Data& data, const RunOptions& options);
+
+/// The closing summary as a few human-readable lines.
+std::string format_summary(const RunSummary& summary);
+
+}  // namespace rubsim
