@@ -1,1 +1,7 @@
-# app/ targets
+# app/ targets: the scenario-file reader (rubsim_app_lib) and the `rubsim` command-line program.
+add_library(rubsim_app_lib scenario.cpp)
+target_link_libraries(rubsim_app_lib PUBLIC rubsim_engine PRIVATE yaml-cpp rubsim_flags)
+
+add_executable(rubsim main.cpp)
+target_link_libraries(rubsim PRIVATE rubsim_app_lib CLI11::CLI11 rubsim_flags)
+target_compile_definitions(rubsim PRIVATE RUBSIM_VERSION="${PROJECT_VERSION}")

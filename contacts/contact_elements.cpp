@@ -18,6 +18,21 @@ int add_sphere_plane_contact(ModelBuilder& b, const std::string& name, int spher
   return b.add_contact(c);
 }
 
+int add_sphere_sphere_contact(ModelBuilder& b, const std::string& name, int frame1, int frame2,
+                              double R1, double R2, FrictionKind friction, double mu, double e) {
+  Contact c;
+  c.name = name;
+  c.kind = ContactKind::kSphereSphere;
+  c.frame1 = frame1;
+  c.frame2 = frame2;
+  c.radius1 = R1;
+  c.radius2 = R2;
+  c.friction = friction;
+  c.mu = mu;
+  c.e = e;
+  return b.add_contact(c);
+}
+
 int add_ring_contact(ModelBuilder& b, const std::string& name, int disk, int ring, double R_disk,
                      double R_ring, FrictionKind friction, double mu, double e) {
   Contact c;

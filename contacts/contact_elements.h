@@ -16,6 +16,10 @@ int add_sphere_plane_contact(ModelBuilder& b, const std::string& name, int spher
                              double R, const Eigen::Vector3d& normal, FrictionKind friction,
                              double mu, double e);
 
+/// Sphere of radius R1 at frame1 against sphere of radius R2 at frame2 (planar models: disks).
+int add_sphere_sphere_contact(ModelBuilder& b, const std::string& name, int frame1, int frame2,
+                              double R1, double R2, FrictionKind friction, double mu, double e);
+
 /// Disk of radius R_disk at frame `disk` inside the ring of inner radius R_ring > R_disk at frame
 /// `ring` (both in the plane normal to the ring frame's z axis): the rotor-ring rub contact.
 /// The disk's and the ring's rotation enter the tangential velocity; planar friction acts along

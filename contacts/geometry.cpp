@@ -40,6 +40,20 @@ ContactGeometry circle_in_circle(const Eigen::Vector3d& c_d, double R_d, const E
   return geo;
 }
 
+ContactGeometry sphere_sphere(const Eigen::Vector3d& c1, double R1, const Eigen::Vector3d& c2,
+                              double R2, const Eigen::Vector3d& n_default) {
+  ContactGeometry geo;
+  const Eigen::Vector3d d = c1 - c2;
+  const double l = d.norm();
+  geo.n = l > 1e-14 * (1.0 + R1 + R2) ? Eigen::Vector3d(d / l) : n_default.normalized();
+  geo.g_N = l - R1 - R2;  // (K4)
+  geo.p1 = c1 - R1 * geo.n;
+  geo.p2 = c2 + R2 * geo.n;
+  geo.t1.setZero();
+  geo.t2.setZero();
+  return geo;
+}
+
 void planar_tangents(const Eigen::Vector3d& a, ContactGeometry& geometry) {
   geometry.t1 = a.cross(geometry.n).normalized();  // (K3)
   geometry.t2 = a;

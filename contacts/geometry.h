@@ -6,6 +6,8 @@
 //   (K2) circle in circle (disk of radius R_d inside a ring of radius R_r, both in the ring's plane):
 //        d = P(c_d - c_r),  g_N = R_r - R_d - |d|,  n = -d/|d|  (from the ring wall towards its centre)
 //        contact points      p1 = c_d - R_d n (on the disk rim),  p2 = c_r - R_r n (on the ring)
+//   (K4) sphere - sphere:        g_N = |c1 - c2| - R1 - R2,  n = (c1 - c2)/|c1 - c2|
+//        contact points          p1 = c1 - R1 n,  p2 = c2 + R2 n
 //   (K3) tangents: planar friction t1 = a x n (a: normal of the plane of motion);
 //        spatial friction t1, t2 orthonormal, completing n to a right-handed frame.
 //
@@ -37,6 +39,11 @@ ContactGeometry sphere_plane(const Eigen::Vector3d& p, double R_s, const Eigen::
 ContactGeometry circle_in_circle(const Eigen::Vector3d& c_d, double R_d, const Eigen::Vector3d& c_r,
                                  double R_r, const Eigen::Vector3d& a,
                                  const Eigen::Vector3d& n_default);
+
+/// (K4) sphere (contour 1) of radius R1 at c1 against sphere (contour 2) of radius R2 at c2.
+/// Coincident centres take the normal `n_default`.
+ContactGeometry sphere_sphere(const Eigen::Vector3d& c1, double R1, const Eigen::Vector3d& c2,
+                              double R2, const Eigen::Vector3d& n_default);
 
 /// (K3) tangents for planar friction: t1 = a x n, t2 = a.
 void planar_tangents(const Eigen::Vector3d& a, ContactGeometry& geometry);

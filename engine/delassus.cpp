@@ -4,7 +4,7 @@
 //     sparse path: G_ij = sum over bodies shared by rows i, j of  W_i[b]^T C_b W_j[b]
 //                  with C_b = (Mhat_b^-1)[touched, touched] from factor solves (S3)
 //     dense path:  V = Mhat^-1 W (one solve per column), G = W^T V          (reference)
-//   active contact:  g_N + gamma dt_pred min(gd_N,free, 0) <= 0   (dt_pred: what is left of the
+//   active contact:  g_N + gamma dt_pred min(gd_N,free, 0) <= g_tol  (dt_pred: what is left of the
 //                    step after the evaluation point: dt, dt/2 midpoint)
 //   b_i = W_i^T u_free + w_i                                           every row
 //       + e min(gd_N-, 0)                                              normal rows, Newton [T 5.11]
@@ -85,7 +85,7 @@ void assemble_delassus(const Model& model, Data& data) {
     const int r = model.contact_row[c];
     ContactBlock& block = P.blocks[nj + c];
     const double g_N = data.rows[static_cast<size_t>(r)].g;
-    block.active = g_N + dt_pred * std::min(P.b(r), 0.0) <= 0.0;  // b(r) is gd_N,free here
+    block.active = g_N + dt_pred * std::min(P.b(r), 0.0) <= o.g_tol;  // b(r) is gd_N,free here
     data.active[c] = block.active ? 1 : 0;
     if (!block.active) continue;
     ++active;

@@ -202,6 +202,9 @@ ContactGeometry contact_geometry(const Contact& c, const FrameState& F1, const F
     case ContactKind::kCircleInCircle:
       geo = circle_in_circle(F1.r, c.radius1, F2.r, c.radius2, axis, F2.R.col(0));
       break;
+    case ContactKind::kSphereSphere:
+      geo = sphere_sphere(F1.r, c.radius1, F2.r, c.radius2, F2.R.col(1));
+      break;
   }
   if (c.friction == FrictionKind::kPlanar) planar_tangents(axis, geo);
   if (c.friction == FrictionKind::kSpatial) {

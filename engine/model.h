@@ -97,7 +97,8 @@ struct Joint {
 ///                    frame2.R * normal (body frame of frame2)
 ///   kCircleInCircle  disk (radius1) at frame1 inside ring (radius2 > radius1) at frame2; both in the
 ///                    plane normal to frame2's z axis
-enum class ContactKind { kSpherePlane, kCircleInCircle };
+///   kSphereSphere    sphere (radius1) at frame1 against sphere (radius2) at frame2
+enum class ContactKind { kSpherePlane, kCircleInCircle, kSphereSphere };
 /// Friction directions of a contact: none, planar (one tangent in the plane normal to `axis`), spatial.
 enum class FrictionKind { kNone, kPlanar, kSpatial };
 
@@ -134,7 +135,10 @@ struct Options {
   double t0 = 0.0;            ///< start time [s]
   IntegratorKind integrator = IntegratorKind::kMoreauJeanTheta;
   double theta = 0.5;         ///< theta in [0.5, 1] (Moreau-Jean)
-  double gamma = 1.0;         ///< activation: contact active when g + gamma dt gd <= 0, gamma in [0, 1]
+  double gamma = 1.0;         ///< activation: contact active when g + gamma dt gd_free <= g_tol,
+                              ///< gamma in [0, 1]
+  double g_tol = 1e-8;        ///< activation tolerance g_tol >= 0 [m]: contacts this close count as
+                              ///< closed, so impulses through touching chains (stacks) propagate
   DelassusMethod delassus = DelassusMethod::kSparse;
   ProxOptions prox;
   NonConvergencePolicy policy = NonConvergencePolicy::kWarn;

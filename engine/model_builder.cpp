@@ -169,6 +169,8 @@ void validate(const Options& o) {
   if (o.integrator == IntegratorKind::kMoreauJeanTheta && !(o.theta >= 0.5 && o.theta <= 1.0))
     opt("theta must be in [0.5, 1], got " + num(o.theta));
   if (!(o.gamma >= 0.0 && o.gamma <= 1.0)) opt("gamma must be in [0, 1], got " + num(o.gamma));
+  if (!(o.g_tol >= 0.0) || !std::isfinite(o.g_tol))
+    opt("activation tolerance g_tol must be >= 0 m, got " + num(o.g_tol) + " m");
   if (!(o.gap_stabilisation >= 0.0 && o.gap_stabilisation <= 1.0))
     opt("gap_stabilisation must be in [0, 1], got " + num(o.gap_stabilisation));
   if (!(o.output_interval >= 0.0)) opt("output interval must be >= 0 s");
@@ -313,6 +315,8 @@ Model ModelBuilder::build() {
       fail(who + ": both contours are on the same body");
     if (!(c.radius1 >= 0.0) || !std::isfinite(c.radius1))
       fail(who + ": radius1 must be >= 0 m, got " + num(c.radius1) + " m");
+    if (c.kind == ContactKind::kSphereSphere && !(c.radius2 >= 0.0))
+      fail(who + ": radius2 must be >= 0 m, got " + num(c.radius2) + " m");
     if (c.kind == ContactKind::kCircleInCircle && !(c.radius2 > c.radius1))
       fail(who + ": ring radius2 = " + num(c.radius2) + " m must exceed disk radius1 = " +
            num(c.radius1) + " m (clearance must be > 0)");
@@ -357,6 +361,7 @@ const char* to_string(ContactKind kind) {
   switch (kind) {
     case ContactKind::kSpherePlane: return "sphere-plane";
     case ContactKind::kCircleInCircle: return "circle-in-circle";
+    case ContactKind::kSphereSphere: return "sphere-sphere";
   }
   return "?";
 }

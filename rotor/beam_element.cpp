@@ -17,9 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 // int N_w^T N_w dz over [0, L] (Hermite cubics).
 Matrix4 hermite_nn(double L) {
   Matrix4 m;
-  m << 156, 22 * L, 54, -13 * L,  //
+  m << 156, 22 * L, 54, -13 * L,              //
       22 * L, 4 * L * L, 13 * L, -3 * L * L,  //
-      54, 13 * L, 156, -22 * L,  //
+      54, 13 * L, 156, -22 * L,               //
       -13 * L, -3 * L * L, -22 * L, 4 * L * L;
   return m * (L / 420.0);
 }
@@ -27,9 +27,9 @@ Matrix4 hermite_nn(double L) {
 // int N_w'^T N_w' dz.
 Matrix4 hermite_d1d1(double L) {
   Matrix4 m;
-  m << 36, 3 * L, -36, 3 * L,  //
+  m << 36, 3 * L, -36, 3 * L,            //
       3 * L, 4 * L * L, -3 * L, -L * L,  //
-      -36, -3 * L, 36, -3 * L,  //
+      -36, -3 * L, 36, -3 * L,           //
       3 * L, -L * L, -3 * L, 4 * L * L;
   return m / (30.0 * L);
 }
@@ -37,9 +37,9 @@ Matrix4 hermite_d1d1(double L) {
 // int N_w''^T N_w'' dz.
 Matrix4 hermite_d2d2(double L) {
   Matrix4 m;
-  m << 12, 6 * L, -12, 6 * L,  //
+  m << 12, 6 * L, -12, 6 * L,               //
       6 * L, 4 * L * L, -6 * L, 2 * L * L,  //
-      -12, -6 * L, 12, -6 * L,  //
+      -12, -6 * L, 12, -6 * L,              //
       6 * L, 2 * L * L, -6 * L, 4 * L * L;
   return m / (L * L * L);
 }

@@ -35,11 +35,11 @@
 //   (E6) G_b   = rho I_p int N_w'^T N_w' dz   gyroscopic block; G = [0 G_b; -G_b 0]
 //        in the thesis's plane coordinates (q_x, q_y)                                 [T 2.42]
 //   (E7) D_R   = eta K_V, K_V = K_b (both planes) + K_tor: Kelvin-Voigt internal
-//        damping, eta the material damping (retardation) time [s]                     [T 2.28, 2.43]
+//        damping, eta the material damping (retardation) time [s]        [T 2.28, 2.43]
 //   (E8) K_c   = eta [0 K_b; -K_b 0] (per unit Omega): the circulatory part of the
 //        rotating internal damping, skew, N_D = Omega K_c                             [T 2.48]
 //   (E9) N_B   = [0 G_b; -G_b 0] (per unit Omega_dot): angular-acceleration term,
-//        the same matrix as G                                                         [T 2.34, 2.47]
+//        the same matrix as G                                            [T 2.34, 2.47]
 //
 // Mapped to the node DOF order above, the skew plane coupling [0 X; -X 0] of (E6, E8, E9) becomes
 // rows of the x plane times columns of the y plane: +X S, and rows y times columns x: -S X. For a
@@ -72,7 +72,7 @@ struct BeamElementProperties {
   double E = 0.0;               ///< Young's modulus [Pa]
   double G = 0.0;               ///< shear modulus [Pa]
   double rho = 0.0;             ///< density [kg/m^3]
-  double eta = 0.0;             ///< Kelvin-Voigt material damping time d_i [s], stress E (eps + eta eps')
+  double eta = 0.0;  ///< Kelvin-Voigt material damping time d_i [s], stress E (eps + eta eps')
 };
 
 /// Area and area moments of a circular tube.

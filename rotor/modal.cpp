@@ -24,9 +24,12 @@ using Eigen::VectorXd;
 // DOFs of one standing-mode group (A1) at one node.
 std::vector<NodeDof> group_dofs(ModeKind kind) {
   switch (kind) {
-    case ModeKind::kBendingX: return {NodeDof::kUx, NodeDof::kBetaY};
-    case ModeKind::kBendingY: return {NodeDof::kUy, NodeDof::kBetaX};
-    case ModeKind::kTorsion: return {NodeDof::kPhi};
+    case ModeKind::kBendingX:
+      return {NodeDof::kUx, NodeDof::kBetaY};
+    case ModeKind::kBendingY:
+      return {NodeDof::kUy, NodeDof::kBetaX};
+    case ModeKind::kTorsion:
+      return {NodeDof::kPhi};
   }
   return {};
 }
@@ -46,7 +49,8 @@ std::vector<bool> fixed_mask(int n_dofs, const std::vector<int>& fixed_dofs) {
 }
 
 // Free DOFs of a group, in node order.
-std::vector<int> group_free_dofs(const Rotor& rotor, ModeKind kind, const std::vector<bool>& fixed) {
+std::vector<int> group_free_dofs(const Rotor& rotor, ModeKind kind,
+                                 const std::vector<bool>& fixed) {
   std::vector<int> idx;
   for (int n = 0; n < rotor.n_nodes; ++n) {
     for (NodeDof d : group_dofs(kind)) {
@@ -145,8 +149,9 @@ std::vector<ModeAtSpeed> modes_at_speed(const QuadraticProblem& p, const Eigen::
   }
   // Lowest undamped natural frequency |s| first: heavily damped high modes (Kelvin-Voigt damping
   // makes them overdamped-like with small Im s) stay at the end.
-  std::sort(modes.begin(), modes.end(),
-            [](const ModeAtSpeed& a, const ModeAtSpeed& b) { return std::abs(a.s) < std::abs(b.s); });
+  std::sort(modes.begin(), modes.end(), [](const ModeAtSpeed& a, const ModeAtSpeed& b) {
+    return std::abs(a.s) < std::abs(b.s);
+  });
   return modes;
 }
 

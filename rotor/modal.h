@@ -10,7 +10,8 @@
 //        (M_r = E [T 2.41], K_r = diag(omega^2) [T 2.49, 2.50] up to cross-coupled bearings);
 //        forces at physical nodes enter as T^T f, displacements leave as T q_r [T 2.51, 2.52]
 //   (A3) Campbell diagram: eigenvalues s of M s^2 + (D + Omega G) s + (K + Omega K_c) = 0 from
-//        the first-order form  [0 E; -M^-1 (K + Omega K_c)  -M^-1 (D + Omega G)] (x; s x) = s (x; s x),
+//        the first-order form A (x; s x) = s (x; s x),
+//        A = [0 E; -M^-1 (K + Omega K_c)  -M^-1 (D + Omega G)];
 //        damped frequency omega = Im s > 0, damping ratio zeta = -Re s / |s|, modes ordered by
 //        |s|; solved in the complete standing-mode basis (a similarity transformation of the
 //        nodal problem, much better conditioned)
@@ -43,7 +44,7 @@ enum class ModeKind { kBendingX, kBendingY, kTorsion };
 
 /// One standing mode (A1).
 struct Mode {
-  double omega = 0.0;     ///< natural frequency [rad/s] (0 for rigid-body modes)
+  double omega = 0.0;  ///< natural frequency [rad/s] (0 for rigid-body modes)
   ModeKind kind = ModeKind::kBendingX;
   Eigen::VectorXd shape;  ///< size n_dofs, mass-normalised: shape^T M shape = 1
 };
@@ -58,12 +59,12 @@ std::vector<double> frequencies(const std::vector<Mode>& modes, ModeKind kind);
 
 /// (A2) a modally reduced rotor.
 struct ReducedRotor {
-  Eigen::MatrixXd T;            ///< n_dofs x n_r, q = T q_r; columns: n_bending x-plane modes,
-                                ///< n_bending y-plane modes, n_torsion torsion modes
-  RotorMatrices matrices;       ///< n_r x n_r: T^T X T (small entries below 1e-13 max|X_r| pruned)
-  Eigen::VectorXd omega;        ///< standing frequency of each column [rad/s]
-  std::vector<ModeKind> kind;   ///< group of each column
-  int n_nodes = 0;              ///< of the full rotor, to read physical DOFs out of T
+  Eigen::MatrixXd T;           ///< n_dofs x n_r, q = T q_r; columns: n_bending x-plane modes,
+                               ///< n_bending y-plane modes, n_torsion torsion modes
+  RotorMatrices matrices;      ///< n_r x n_r: T^T X T (small entries below 1e-13 max|X_r| pruned)
+  Eigen::VectorXd omega;       ///< standing frequency of each column [rad/s]
+  std::vector<ModeKind> kind;  ///< group of each column
+  int n_nodes = 0;             ///< of the full rotor, to read physical DOFs out of T
 };
 
 /// (A2) reduction to the lowest n_bending modes of each bending plane and the lowest n_torsion
@@ -75,20 +76,20 @@ ReducedRotor reduce_modal(const Rotor& rotor, int n_bending, int n_torsion,
 enum class Whirl { kForward, kBackward, kNone };  ///< kNone: planar, standing or torsional
 
 struct CampbellOptions {
-  int n_modes = 6;             ///< tracks: the n_modes lowest |s| at the first speed
-  double omega_min = 1e-3;     ///< [rad/s] eigenvalues with Im s below are not tracked (overdamped);
-                               ///< rigid-body modes (|s| at round-off level) never are
-  int whirl_node = -1;         ///< node whose orbit decides the whirl; -1: all nodes together
+  int n_modes = 6;          ///< tracks: the n_modes lowest |s| at the first speed
+  double omega_min = 1e-3;  ///< [rad/s] eigenvalues with Im s below are not tracked (overdamped);
+                            ///< rigid-body modes (|s| at round-off level) never are
+  int whirl_node = -1;      ///< node whose orbit decides the whirl; -1: all nodes together
   double whirl_margin = 0.05;  ///< |p_f - p_b| / (p_f + p_b) below this: Whirl::kNone
 };
 
 /// One tracked mode over the speeds of the diagram.
 struct CampbellTrack {
-  std::vector<double> omega;  ///< damped frequency Im s per speed [rad/s] (NaN: lost)
-  std::vector<double> zeta;   ///< damping ratio -Re s / |s| per speed (< 0: unstable)
-  std::vector<Whirl> whirl;   ///< whirl per speed
+  std::vector<double> omega;   ///< damped frequency Im s per speed [rad/s] (NaN: lost)
+  std::vector<double> zeta;    ///< damping ratio -Re s / |s| per speed (< 0: unstable)
+  std::vector<Whirl> whirl;    ///< whirl per speed
   Whirl label = Whirl::kNone;  ///< most frequent whirl other than kNone over the speeds
-  bool torsional = false;     ///< most of the kinetic energy in the phi DOFs
+  bool torsional = false;      ///< most of the kinetic energy in the phi DOFs
 };
 
 struct CampbellDiagram {
@@ -107,8 +108,8 @@ CampbellDiagram campbell(const ReducedRotor& reduced, const std::vector<double>&
 
 /// A crossing of a track with the line omega = order * Omega (A6).
 struct CriticalSpeed {
-  int track = -1;       ///< index into CampbellDiagram::tracks
-  double Omega = 0.0;   ///< spin speed [rad/s]
+  int track = -1;      ///< index into CampbellDiagram::tracks
+  double Omega = 0.0;  ///< spin speed [rad/s]
   Whirl whirl = Whirl::kNone;
   bool torsional = false;
 };

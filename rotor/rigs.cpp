@@ -102,14 +102,13 @@ RotorDefinition rig_definition(const RigData& rig) {
     def.sections.push_back(s);
   }
   const std::vector<double> z = node_positions(def.sections);
-  for (const RigDisk* d : {&rig.magnetic_bearing_disk, &rig.big_disk,
-                           &rig.auxiliary_bearing_disk}) {
+  for (const RigDisk* d :
+       {&rig.magnetic_bearing_disk, &rig.big_disk, &rig.auxiliary_bearing_disk}) {
     // Thickness of a steel cylinder of the given mass and diameters.
     const double area = kPi / 4.0 * (d->outer_diameter * d->outer_diameter - d->bore * d->bore);
     const double thickness = d->m / (rig.rho * area);
-    def.disks.push_back(
-        disk_from_geometry(node_at(z, d->z, kMinSpacing), d->outer_diameter, d->bore, thickness,
-                           rig.rho));
+    def.disks.push_back(disk_from_geometry(node_at(z, d->z, kMinSpacing), d->outer_diameter,
+                                           d->bore, thickness, rig.rho));
   }
   for (double zb : {rig.z_bearing_drive, rig.z_bearing_open}) {
     Bearing b = isotropic_bearing(node_at(z, zb, kMinSpacing), rig.k_bearing, rig.d_bearing);

@@ -255,8 +255,7 @@ Rotor build_rotor(const RotorDefinition& definition) {
   return r;
 }
 
-Eigen::VectorXd unbalance_force(const Rotor& rotor, double gamma, double Omega,
-                                double Omega_dot) {
+Eigen::VectorXd unbalance_force(const Rotor& rotor, double gamma, double Omega, double Omega_dot) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(rotor.n_dofs);
   for (const Disk& d : rotor.definition.disks) {
     const double me = d.m * d.eccentricity;

@@ -1,8 +1,8 @@
 // Shaft builder: sections of Euler-Bernoulli elements (beam_element.h), rigid disks and
 // spring-damper bearings on nodes, assembled into global sparse matrices of the linear rotor
 //
-//   (R1) M q'' + (D + Omega G) q' + (K + Omega K_c + Omega_dot N_B) q = f_u(gamma, Omega, Omega_dot)
-//                                                                   + f_ext          [T 2.35, 2.39]
+//   (R1) M q'' + (D + Omega G) q' + (K + Omega K_c + Omega_dot N_B) q
+//          = f_u(gamma, Omega, Omega_dot) + f_ext                               [T 2.35, 2.39]
 //
 // with q = (q_node_0, ..., q_node_{n-1}), q_node = (u_x, u_y, beta_x, beta_y, phi) (sign
 // convention in beam_element.h: beta_x = -du_y/dz, beta_y = +du_x/dz, spin positive about +z).
@@ -39,14 +39,14 @@ namespace rubsim::rotor {
 /// A run of uniform shaft, split into equal elements. Sections follow each other along +z from
 /// z = 0; each section boundary is a node.
 struct ShaftSection {
-  double length = 0.0;          ///< [m], > 0
-  double outer_diameter = 0.0;  ///< [m], > 0
-  double inner_diameter = 0.0;  ///< bore [m], 0 <= inner < outer
-  double E = 2.1e11;            ///< Young's modulus [Pa] (steel)
-  double G = 8.08e10;           ///< shear modulus [Pa] (steel, E / (2 (1 + 0.3)))
-  double rho = 7850.0;          ///< density [kg/m^3] (steel), > 0
-  double eta = 0.0;             ///< Kelvin-Voigt material damping time [s], >= 0
-  int n_elements = 0;           ///< element count; 0: use max_element_length
+  double length = 0.0;              ///< [m], > 0
+  double outer_diameter = 0.0;      ///< [m], > 0
+  double inner_diameter = 0.0;      ///< bore [m], 0 <= inner < outer
+  double E = 2.1e11;                ///< Young's modulus [Pa] (steel)
+  double G = 8.08e10;               ///< shear modulus [Pa] (steel, E / (2 (1 + 0.3)))
+  double rho = 7850.0;              ///< density [kg/m^3] (steel), > 0
+  double eta = 0.0;                 ///< Kelvin-Voigt material damping time [s], >= 0
+  int n_elements = 0;               ///< element count; 0: use max_element_length
   double max_element_length = 0.0;  ///< [m]; used when n_elements == 0; both 0: one element
 };
 
@@ -63,12 +63,11 @@ struct Disk {
 
 /// Solid or bored cylinder of density rho: m = rho pi (D^2 - d^2) t / 4, J_p = m (D^2 + d^2) / 8,
 /// J_d = J_p / 2 + m t^2 / 12. Throws std::invalid_argument for non-positive sizes.
-Disk disk_from_geometry(int node, double outer_diameter, double bore, double thickness,
-                        double rho);
+Disk disk_from_geometry(int node, double outer_diameter, double bore, double thickness, double rho);
 
 /// Linear spring-damper between a node and the ground, (B1).
 struct Bearing {
-  int node = -1;  ///< node index
+  int node = -1;                                          ///< node index
   double k_xx = 0.0, k_xy = 0.0, k_yx = 0.0, k_yy = 0.0;  ///< translational stiffness [N/m]
   double d_xx = 0.0, d_xy = 0.0, d_yx = 0.0, d_yy = 0.0;  ///< translational damping [N s/m]
   double k_tilt = 0.0;  ///< rotational stiffness on beta_x and beta_y [N m/rad], >= 0
@@ -100,13 +99,13 @@ struct RotorMatrices {
 
 /// The assembled rotor. Immutable after build_rotor.
 struct Rotor {
-  RotorDefinition definition;                  ///< validated copy of the input
+  RotorDefinition definition;  ///< validated copy of the input
   int n_nodes = 0;
-  int n_dofs = 0;                              ///< kNodeDofs * n_nodes
-  std::vector<double> z;                       ///< node positions [m], size n_nodes, increasing
+  int n_dofs = 0;                               ///< kNodeDofs * n_nodes
+  std::vector<double> z;                        ///< node positions [m], size n_nodes, increasing
   std::vector<BeamElementProperties> elements;  ///< element e joins nodes e and e + 1
-  std::vector<int> element_section;            ///< section index of each element
-  std::vector<int> section_first_node;         ///< first node of each section
+  std::vector<int> element_section;             ///< section index of each element
+  std::vector<int> section_first_node;          ///< first node of each section
   RotorMatrices matrices;
 };
 

@@ -94,3 +94,22 @@ TEST_CASE("bouncing ball: e = 0 comes to rest with bounded penetration", "[physi
   const double la_N = data.La(0) / dt;
   CHECK(la_N == Approx(1.0 * test::kG).epsilon(1e-9));
 }
+
+TEST_CASE("column of 50 balls: each contact carries the weight above it", "[physics][column]") {
+  // Statics: la_N of the contact under ball i is (n - i) m g; no ball moves.
+  Options o;
+  o.dt = 1e-3;
+  o.prox.max_iterations = 100000;
+  const int n = 50;
+  const double m = 0.1;
+  const Model model = test::ball_column(n, 0.3, o, 0.05, m);
+  Data data = make_data(model);
+  for (int k = 0; k < 500; ++k) step(model, data);
+  for (int i = 0; i < n; ++i) {
+    CAPTURE(i);
+    CHECK(data.La(model.contact_row[static_cast<size_t>(i)]) / o.dt ==
+          Approx((n - i) * m * test::kG).epsilon(tol::kColumnForce));
+  }
+  CHECK(data.u.cwiseAbs().maxCoeff() <= tol::kStickSpeed);
+  CHECK(data.run_stats.max_penetration <= tol::kRestPenetration);
+}

@@ -49,8 +49,8 @@ Eigen::Matrix<double, kElementDofs, 5> rigid_modes(double L) {
 
 // Shape functions built from the DOF definitions, at xi = z / L.
 struct Shape {
-  Row ux, uy, bx, by, phi;        // values
-  Row ux2, uy2, phi1;             // d2u/dz2 and dphi/dz
+  Row ux, uy, bx, by, phi;  // values
+  Row ux2, uy2, phi1;       // d2u/dz2 and dphi/dz
 };
 
 Shape shape(double L, double xi) {
@@ -186,7 +186,8 @@ TEST_CASE("beam element: rigid-body mass and inertia of one element", "[rotor][e
   // Tilt about x through z = 0: int rho A z^2 dz + rho I L.
   CHECK(R.col(2).dot(M * R.col(2)) ==
         Approx(m * L * L / 3.0 + p.rho * c.I * L).epsilon(tol::kRotorElementQuadrature));
-  CHECK(R.col(4).dot(M * R.col(4)) == Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));
+  CHECK(R.col(4).dot(M * R.col(4)) ==
+        Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));
   // Gyroscopic coupling of the two tilts: the polar inertia rho I_p L.
   CHECK(R.col(2).dot(rr::gyroscopic_e(p) * R.col(3)) ==
         Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));

@@ -92,8 +92,7 @@ double argmax(F f, double a, double b, double tol_x) {
 
 }  // namespace
 
-TEST_CASE("modal: pinned-pinned beam converges at order 4 to the Rayleigh beam",
-          "[rotor][modal]") {
+TEST_CASE("modal: pinned-pinned beam converges at order 4 to the Rayleigh beam", "[rotor][modal]") {
   const double L = 1.0, d = 0.02, E = 2.1e11, rho = 7850.0;
   const double A = kPi * d * d / 4, I = kPi * d * d * d * d / 64;
   std::vector<std::vector<double>> err;
@@ -115,8 +114,8 @@ TEST_CASE("modal: pinned-pinned beam converges at order 4 to the Rayleigh beam",
     err.push_back(e);
   }
   for (int j = 0; j < 3; ++j) {
-    INFO("mode " << j + 1 << ": errors " << err[0][j] << " " << err[1][j] << " " << err[2][j]
-                 << " " << err[3][j]);
+    INFO("mode " << j + 1 << ": errors " << err[0][j] << " " << err[1][j] << " " << err[2][j] << " "
+                 << err[3][j]);
     CHECK(err[2][j] < tol::kRotorBeamFrequency);  // 16 elements
   }
   // Observed order of the third mode between 8 and 16 elements.
@@ -168,9 +167,10 @@ TEST_CASE("modal: torsion of a free-free shaft converges at order 2 to (n pi / L
   CHECK(std::abs(std::log2(e2[0] / e2[1]) - 2.0) <= tol::kRotorConvergenceOrder);
 }
 
-TEST_CASE("modal: Jeffcott rotor critical speed sqrt(k / m), standing and from the Campbell "
-          "diagram",
-          "[rotor][modal]") {
+TEST_CASE(
+    "modal: Jeffcott rotor critical speed sqrt(k / m), standing and from the Campbell "
+    "diagram",
+    "[rotor][modal]") {
   const rt::Jeffcott j;
   const rr::Rotor r = rr::build_rotor(j.definition());
   const double wn = std::sqrt(j.k() / j.m);
@@ -266,7 +266,8 @@ TEST_CASE("modal: spinning pinned-pinned Rayleigh shaft whirl frequencies (exact
   o.n_modes = 2;
   const rr::CampbellDiagram c = rr::campbell(r, {Omega}, o, fixed);
   const double A = kPi * d * d / 4, I = kPi * std::pow(d, 4) / 64, k = kPi / L;
-  const double a = rho * A + rho * I * k * k, b = rho * 2 * I * k * k * Omega, cc = E * I * std::pow(k, 4);
+  const double a = rho * A + rho * I * k * k, b = rho * 2 * I * k * k * Omega,
+               cc = E * I * std::pow(k, 4);
   const double wb = (std::sqrt(b * b + 4 * a * cc) - b) / (2 * a);
   const double wf = (std::sqrt(b * b + 4 * a * cc) + b) / (2 * a);
   CHECK(wb == Approx(284.6144).epsilon(1e-6));
@@ -319,8 +320,9 @@ TEST_CASE("modal: Campbell synchronous critical speed matches the unbalance-resp
   o.n_modes = 4;
   const rr::CampbellDiagram c = rr::campbell(r, linspace(0.0, 2.0 * w0, 41), o, fixed);
   const auto crit = rr::critical_speeds(c);
-  const auto fw = std::find_if(crit.begin(), crit.end(),
-                               [](const rr::CriticalSpeed& x) { return x.whirl == Whirl::kForward; });
+  const auto fw = std::find_if(crit.begin(), crit.end(), [](const rr::CriticalSpeed& x) {
+    return x.whirl == Whirl::kForward;
+  });
   REQUIRE(fw != crit.end());
   CHECK(fw->Omega > w0);  // gyroscopic stiffening of the forward whirl
 
@@ -357,9 +359,10 @@ rr::Rotor reduction_rotor() {
 
 }  // namespace
 
-TEST_CASE("modal: reduction with all modes reproduces the full model, with few modes its low "
-          "modes",
-          "[rotor][modal]") {
+TEST_CASE(
+    "modal: reduction with all modes reproduces the full model, with few modes its low "
+    "modes",
+    "[rotor][modal]") {
   const rr::Rotor r = reduction_rotor();
   const std::vector<double> speeds = {0.0, 400.0, 800.0};
   rr::CampbellOptions o;

@@ -11,8 +11,8 @@
 
 namespace rr = rubsim::rotor;
 namespace tol = rubsim::tol;
-using rr::NodeDof;
 using rr::dof_index;
+using rr::NodeDof;
 
 namespace {
 
@@ -47,8 +47,12 @@ Eigen::VectorXd rigid(const rr::Rotor& r, NodeDof which, double z0 = 0.0) {
   for (int n = 0; n < r.n_nodes; ++n) {
     const double dz = r.z[n] - z0;
     switch (which) {
-      case NodeDof::kUx: t(dof_index(n, NodeDof::kUx)) = 1; break;
-      case NodeDof::kUy: t(dof_index(n, NodeDof::kUy)) = 1; break;
+      case NodeDof::kUx:
+        t(dof_index(n, NodeDof::kUx)) = 1;
+        break;
+      case NodeDof::kUy:
+        t(dof_index(n, NodeDof::kUy)) = 1;
+        break;
       case NodeDof::kBetaX:  // tilt about +x: u_y = -dz, beta_x = 1
         t(dof_index(n, NodeDof::kUy)) = -dz;
         t(dof_index(n, NodeDof::kBetaX)) = 1;
@@ -57,7 +61,9 @@ Eigen::VectorXd rigid(const rr::Rotor& r, NodeDof which, double z0 = 0.0) {
         t(dof_index(n, NodeDof::kUx)) = dz;
         t(dof_index(n, NodeDof::kBetaY)) = 1;
         break;
-      case NodeDof::kPhi: t(dof_index(n, NodeDof::kPhi)) = 1; break;
+      case NodeDof::kPhi:
+        t(dof_index(n, NodeDof::kPhi)) = 1;
+        break;
     }
   }
   return t;
@@ -83,8 +89,7 @@ TEST_CASE("shaft: node positions follow the refinement of each section", "[rotor
   CHECK(rr::node_positions({s}).size() == 4);
 }
 
-TEST_CASE("shaft: total mass, rotary and polar inertia of the assembled rotor",
-          "[rotor][shaft]") {
+TEST_CASE("shaft: total mass, rotary and polar inertia of the assembled rotor", "[rotor][shaft]") {
   const rr::RotorDefinition def = stepped();
   const rr::Rotor r = rr::build_rotor(def);
   const auto& M = r.matrices.M;
@@ -183,7 +188,8 @@ TEST_CASE("shaft: unbalance force is minus the inertia force of the eccentric ma
     const Eigen::Vector2d a = (pos(t + h) - 2 * pos(t) + pos(t - h)) / (h * h);
     const double gamma = gamma0 + Omega0 * t + 0.5 * Omega_dot * t * t;
     const Eigen::VectorXd f = rr::unbalance_force(r, gamma, Omega0 + Omega_dot * t, Omega_dot);
-    const Eigen::Vector2d fd(f(dof_index(d.node, NodeDof::kUx)), f(dof_index(d.node, NodeDof::kUy)));
+    const Eigen::Vector2d fd(f(dof_index(d.node, NodeDof::kUx)),
+                             f(dof_index(d.node, NodeDof::kUy)));
     CHECK((fd + d.m * a).norm() <= tol::kRotorFiniteDifference * fd.norm());
     CHECK(f.norm() == Approx(fd.norm()));  // the second disk has no unbalance
   }
@@ -220,8 +226,7 @@ TEST_CASE("shaft: bad input is refused with a message naming the element and the
                     "shaft section 1: inner diameter must be < outer diameter 0.04 m, got 0.05 m");
   d = stepped();
   d.sections[0].rho = std::nan("");
-  CHECK_THROWS_WITH(rr::build_rotor(d),
-                    "shaft section 0: density rho must be > 0, got nan kg/m^3");
+  CHECK_THROWS_WITH(rr::build_rotor(d), "shaft section 0: density rho must be > 0, got nan kg/m^3");
   d = stepped();
   d.disks[1].node = 10;
   CHECK_THROWS_WITH(rr::build_rotor(d),

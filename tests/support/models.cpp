@@ -272,3 +272,71 @@ Model kitchen_sink(const Options& options) {
 }
 
 }  // namespace rubsim::test
+
+namespace rubsim::test {
+
+Model ball_column(int n, double mu, const Options& options, double R, double m) {
+  ModelBuilder b;
+  b.options() = options;
+  b.set_gravity({0.0, -kG, 0.0});
+  const int ground = b.add_frame("ground", -1, Eigen::Vector3d::Zero());
+  int below = -1;
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "ball" + std::to_string(i);
+    b.add_planar_body(name, m, 0.5 * m * R * R, {0.0, R + 2.0 * R * i, 0.0});
+    const int frame = b.find_frame(name);
+    Contact c;
+    c.name = name + "-below";
+    c.frame1 = frame;
+    c.friction = FrictionKind::kPlanar;
+    c.mu = mu;
+    c.radius1 = R;
+    if (below < 0) {
+      c.kind = ContactKind::kSpherePlane;
+      c.frame2 = ground;
+      c.normal = Eigen::Vector3d::UnitY();
+    } else {
+      c.kind = ContactKind::kSphereSphere;
+      c.frame2 = below;
+      c.radius2 = R;
+    }
+    b.add_contact(c);
+    below = frame;
+  }
+  return b.build();
+}
+
+Model link_chain(int n, double floor, const Options& options, double L) {
+  ModelBuilder b;
+  b.options() = options;
+  b.set_gravity({0.0, -kG, 0.0});
+  const int plane = b.add_frame("floor", -1, {0.0, -floor, 0.0});
+  int previous_tip = b.add_frame("pivot", -1, Eigen::Vector3d::Zero());
+  const double m = 0.05;
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "link" + std::to_string(i);
+    b.add_planar_body(name, m, m * L * L / 12.0, {L * (i + 0.5), 0.0, 0.0});
+    const int body = b.find_body(name);
+    const int root = b.add_frame(name + "-root", body, {-0.5 * L, 0.0, 0.0});
+    const int tip = b.add_frame(name + "-tip", body, {0.5 * L, 0.0, 0.0});
+    Joint j;
+    j.name = name + "-joint";
+    j.kind = JointKind::kRevolutePlanar;
+    j.frame1 = root;
+    j.frame2 = previous_tip;
+    b.add_joint(j);
+    Contact c;
+    c.name = name + "-floor";
+    c.kind = ContactKind::kSpherePlane;
+    c.frame1 = tip;
+    c.frame2 = plane;
+    c.normal = Eigen::Vector3d::UnitY();
+    c.friction = FrictionKind::kPlanar;
+    c.mu = 0.3;
+    b.add_contact(c);
+    previous_tip = tip;
+  }
+  return b.build();
+}
+
+}  // namespace rubsim::test

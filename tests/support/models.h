@@ -44,3 +44,15 @@ Model kitchen_sink(const Options& options);
 Model spring_chain(int n, double m, double k, const Options& options);
 
 }  // namespace rubsim::test
+
+namespace rubsim::test {
+
+/// Column of n disks (planar bodies, radius R, mass m) stacked on the ground plane y = 0, each
+/// touching the next (sphere-sphere contacts) with planar friction mu; at rest initially.
+Model ball_column(int n, double mu, const Options& options, double R = 0.05, double m = 0.1);
+
+/// Chain of n links (planar bodies of length L) hanging from a ground revolute joint, released
+/// horizontally; each link's far end carries a point contact with the floor at y = -floor.
+Model link_chain(int n, double floor, const Options& options, double L = 0.1);
+
+}  // namespace rubsim::test

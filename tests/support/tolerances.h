@@ -48,6 +48,9 @@ constexpr double kBallImpactSteps = 3.0;
 constexpr double kEnergyRoundoff = 1e-9;
 /// Resting ball (e = 0, dt = 1e-3 s): penetration bounded by g dt^2 (1e-5 m) [m].
 constexpr double kRestPenetration = 2e-5;
+/// Ball column contact forces against (n - i) m g: solver tolerance 1e-10 on La relative to
+/// 1 + |La| (La ~ 5e-3 N s), measured relative error ~1e-9.
+constexpr double kColumnForce = 1e-6;
 /// Sticking block: displacement after 2 s [m] and speed [m/s] (solver tolerance level).
 constexpr double kStickDrift = 1e-8;
 constexpr double kStickSpeed = 1e-8;

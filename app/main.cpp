@@ -1,0 +1,121 @@
+// rubsim: the command-line program. One function per subcommand; main() only parses and
+// dispatches, and turns exceptions into the exit codes below.
+//
+//   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--quiet]
+//   rubsim --version
+//
+// Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
+// (solver failure under policy `stop`, non-finite state, output trouble during the run).
+// Errors are one line on stderr, "rubsim: error: ...".
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "app/scenario.h"
+#include "engine/data.h"
+#include "engine/model_builder.h"
+#include "engine/simulate.h"
+
+#ifndef RUBSIM_VERSION
+#define RUBSIM_VERSION "unknown"
+#endif
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 1;
+constexpr int kExitRunFailed = 2;
+
+/// Bad input found by a subcommand (not by the scenario reader): exit code 1.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunArgs {
+  std::string scenario;
+  std::string output;            ///< empty: default_output_path(scenario)
+  std::optional<double> t_end;   ///< [s]
+  std::optional<double> dt;      ///< [s]
+  bool quiet = false;
+};
+
+void add_run_command(CLI::App& app, RunArgs& args) {
+  CLI::App* run = app.add_subcommand("run", "simulate a scenario file and write its HDF5 time histories");
+  run->add_option("SCENARIO", args.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
+  run->add_option("-o,--output", args.output,
+                  "HDF5 output file (default: the scenario's file name with .h5, in the current directory)");
+  run->add_option("--t-end", args.t_end, "end time [s], replaces options.t_end");
+  run->add_option("--dt", args.dt, "time step [s], replaces options.dt (must divide options.output_interval)");
+  run->add_flag("-q,--quiet", args.quiet, "no progress lines and no summary");
+}
+
+/// `rubsim run`: read, build, simulate, summarise. Throws ScenarioError / InputError (exit 1) and
+/// the run's errors (exit 2).
+int run_command(const RunArgs& args) {
+  rubsim::ScenarioOverrides overrides;
+  overrides.t_end = args.t_end;
+  overrides.dt = args.dt;
+  const rubsim::Model model = rubsim::read_scenario(args.scenario, overrides);
+  const std::string output = args.output.empty() ? rubsim::default_output_path(args.scenario) : args.output;
+  {
+    // Refuse an unwritable output path as bad input, before the run (HDF5 truncates it anyway).
+    std::ofstream probe(output, std::ios::app | std::ios::binary);
+    if (!probe) throw InputError("cannot write the output file '" + output + "'");
+  }
+  rubsim::Data data = rubsim::make_data(model);
+  rubsim::RunOptions run;
+  run.output_path = output;
+  run.progress = !args.quiet;
+  const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
+  if (!args.quiet) {
+    std::cout << rubsim::format_summary(summary)
+              << "output:                " << (model.output_every > 0 ? output : "none (output_interval: 0)")
+              << "\n";
+  }
+  return kExitOk;
+}
+
+int fail(int code, const std::string& message) {
+  std::cerr << "rubsim: error: " << message << std::endl;
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rubsim: non-smooth multibody simulation (Moreau time stepping) of rubbing rotors"};
+  app.set_version_flag("--version", std::string("rubsim ") + RUBSIM_VERSION);
+  app.require_subcommand(1);
+  RunArgs run_args;
+  add_run_command(app, run_args);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(kExitBadInput, std::string(e.what()) + " (see rubsim --help)");
+  }
+  try {
+    if (app.got_subcommand("run")) return run_command(run_args);
+  } catch (const rubsim::ScenarioError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const InputError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const rubsim::ModelError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const std::exception& e) {
+    return fail(kExitRunFailed, e.what());
+  }
+  return fail(kExitBadInput, "no subcommand (see rubsim --help)");
+}

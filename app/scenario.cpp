@@ -1,0 +1,731 @@
+#include "app/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "engine/model_builder.h"
+
+namespace rubsim {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Strings = std::vector<std::string>;
+
+constexpr const char* kGround = "ground";
+/// Largest deviation of a given quaternion's norm from 1 that is taken for rounding [-].
+constexpr double kQuaternionNormTolerance = 1e-3;
+/// At most this many names are listed in an "unknown frame/body" message.
+constexpr size_t kMaxListedNames = 24;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+std::string join(const Strings& items, size_t max_items = kMaxListedNames) {
+  std::string out;
+  for (size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
+  if (items.size() > max_items)
+    out += ", ... (" + std::to_string(items.size()) + " in all)";
+  return out;
+}
+
+/// Levenshtein distance, for "did you mean" hints on misspelt keys and choices.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " (did you mean 'x'?)" for the closest candidate within two edits, else "".
+std::string suggestion(const std::string& given, const Strings& candidates) {
+  size_t best = 3;
+  std::string hint;
+  for (const std::string& c : candidates) {
+    const size_t d = edit_distance(given, c);
+    if (d < best) {
+      best = d;
+      hint = c;
+    }
+  }
+  return hint.empty() ? "" : " (did you mean '" + hint + "'?)";
+}
+
+/// What a node holds, for "expected ..., got ..." messages.
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Undefined: return "nothing";
+  }
+  return "?";
+}
+
+std::string with_unit(const std::string& key, const std::string& unit) {
+  return unit.empty() ? key : key + " [" + unit + "]";
+}
+
+/// The file being read: formats positions and throws ScenarioError.
+class Source {
+ public:
+  explicit Source(std::string name) : name_(std::move(name)) {}
+  /// "file:line:column" (1-based) or "file" where yaml-cpp has no position.
+  std::string at(const YAML::Mark& mark) const {
+    if (mark.is_null() || mark.line < 0) return name_;
+    return name_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  }
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& what) const {
+    throw ScenarioError(at(mark) + ": " + what);
+  }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+/// One YAML map of the scenario (a section or an element), with its keys checked once against the
+/// allowed ones (unknown and repeated keys are errors) and typed accessors whose errors name the
+/// position, the element, the key and its unit.
+class MapReader {
+ public:
+  MapReader(const Source& source, const YAML::Node& node, std::string where)
+      : source_(&source), node_(node), where_(std::move(where)) {
+    if (!node.IsMap())
+      source.fail(node.Mark(), where_ + ": expected a map of keys, got " + describe(node));
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar())
+        source.fail(it->first.Mark(), where_ + ": keys must be plain words, got " + describe(it->first));
+      const std::string key = it->first.Scalar();
+      for (const Entry& e : entries_)
+        if (e.key == key)
+          source.fail(it->first.Mark(), where_ + ": key '" + key + "' given twice (first at " +
+                                            source.at(e.key_mark) + ")");
+      entries_.push_back({key, it->first.Mark(), it->second});
+    }
+    if (const Entry* name = find("name"); name && name->value.IsScalar())
+      where_ += " '" + name->value.Scalar() + "'";
+  }
+
+  /// Rejects every key not in `allowed`; `what` names the kind of map for the message.
+  void allow(const Strings& allowed, const std::string& what = "") const {
+    for (const Entry& e : entries_)
+      if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
+        source_->fail(e.key_mark, where_ + ": unknown key '" + e.key + "'" +
+                                      (what.empty() ? "" : " for " + what) +
+                                      suggestion(e.key, allowed) + "; allowed keys: " + join(allowed, 100));
+  }
+
+  const std::string& where() const { return where_; }
+  YAML::Mark mark() const { return node_.Mark(); }
+  bool has(const std::string& key) const { return find(key) != nullptr; }
+  /// Position of the key (of the map, if absent).
+  YAML::Mark key_mark(const std::string& key) const {
+    const Entry* e = find(key);
+    return e ? e->key_mark : node_.Mark();
+  }
+  /// The value of `key`; fails naming the key and its unit if absent.
+  const YAML::Node& required(const std::string& key, const std::string& unit = "") const {
+    const Entry* e = find(key);
+    if (!e) source_->fail(node_.Mark(), where_ + ": missing required key '" + with_unit(key, unit) + "'");
+    return e->value;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& unit, const std::string& what) const {
+    const Entry* e = find(key);
+    source_->fail(e ? e->value.Mark() : node_.Mark(), where_ + ": " + with_unit(key, unit) + ": " + what);
+  }
+  [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key, const std::string& unit,
+                            const std::string& what) const {
+    source_->fail(node.Mark(), where_ + ": " + with_unit(key, unit) + ": " + what);
+  }
+  [[noreturn]] void fail_here(const std::string& what) const {
+    source_->fail(node_.Mark(), where_ + ": " + what);
+  }
+
+  double number(const std::string& key, const std::string& unit) const {
+    return to_number(required(key, unit), key, unit);
+  }
+  double number(const std::string& key, const std::string& unit, double fallback) const {
+    const Entry* e = find(key);
+    return e ? to_number(e->value, key, unit) : fallback;
+  }
+  int integer(const std::string& key, int fallback) const {
+    const Entry* e = find(key);
+    if (!e) return fallback;
+    int value = 0;
+    if (!e->value.IsScalar() || !YAML::convert<int>::decode(e->value, value))
+      fail(key, "", "expected an integer, got " + describe(e->value));
+    return value;
+  }
+  bool boolean(const std::string& key, bool fallback) const {
+    const Entry* e = find(key);
+    if (!e) return fallback;
+    bool value = false;
+    if (!e->value.IsScalar() || !YAML::convert<bool>::decode(e->value, value))
+      fail(key, "", "expected true or false, got " + describe(e->value));
+    return value;
+  }
+  std::string text(const std::string& key) const {
+    const YAML::Node& v = required(key);
+    if (!v.IsScalar() || v.Scalar().empty()) fail(key, "", "expected a name, got " + describe(v));
+    return v.Scalar();
+  }
+  /// One of `choices`; `fallback` empty: required.
+  std::string choice(const std::string& key, const Strings& choices, const std::string& fallback = "") const {
+    if (!has(key) && !fallback.empty()) return fallback;
+    const YAML::Node& v = required(key);
+    const std::string given = v.IsScalar() ? v.Scalar() : "";
+    if (std::find(choices.begin(), choices.end(), given) == choices.end() || given.empty())
+      fail(key, "", "expected one of " + join(choices, 100) + ", got " + describe(v) +
+                        (given.empty() ? "" : suggestion(given, choices)));
+    return given;
+  }
+  /// A list of numbers of one of the given lengths.
+  std::vector<double> numbers(const std::string& key, const std::string& unit,
+                              const std::vector<size_t>& lengths) const {
+    return to_numbers(required(key, unit), key, unit, lengths);
+  }
+  Vec3 vector3(const std::string& key, const std::string& unit, const Vec3& fallback) const {
+    if (!has(key)) return fallback;
+    const std::vector<double> v = numbers(key, unit, {3});
+    return Vec3(v[0], v[1], v[2]);
+  }
+  /// A nested map (fails if `key` holds something else).
+  MapReader sub(const std::string& key) const {
+    return MapReader(*source_, required(key), where_ + ": " + key);
+  }
+
+  double to_number(const YAML::Node& node, const std::string& key, const std::string& unit) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value))
+      fail_at(node, key, unit, "expected a number, got " + describe(node));
+    if (!std::isfinite(value)) fail_at(node, key, unit, "must be finite, got " + node.Scalar());
+    return value;
+  }
+  std::vector<double> to_numbers(const YAML::Node& node, const std::string& key,
+                                 const std::string& unit, const std::vector<size_t>& lengths) const {
+    std::string expected;
+    for (size_t i = 0; i < lengths.size(); ++i)
+      expected += (i ? " or " : "") + std::to_string(lengths[i]);
+    if (!node.IsSequence())
+      fail_at(node, key, unit, "expected a list of " + (lengths.empty() ? "" : expected + " ") +
+                                   "numbers, got " + describe(node));
+    std::vector<double> out;
+    for (const YAML::Node& item : node) out.push_back(to_number(item, key, unit));
+    if (!lengths.empty() && std::find(lengths.begin(), lengths.end(), out.size()) == lengths.end())
+      fail_at(node, key, unit, "expected " + expected + " numbers, got " + std::to_string(out.size()));
+    return out;
+  }
+
+ private:
+  struct Entry {
+    std::string key;
+    YAML::Mark key_mark;
+    YAML::Node value;
+  };
+  const Entry* find(const std::string& key) const {
+    for (const Entry& e : entries_)
+      if (e.key == key) return &e;
+    return nullptr;
+  }
+
+  const Source* source_;
+  YAML::Node node_;
+  std::string where_;
+  std::vector<Entry> entries_;
+};
+
+/// Where an element was declared, to place the ModelErrors of ModelBuilder::build: `pattern` is
+/// how build() names the element ("body 'ball'").
+struct Place {
+  std::string pattern;
+  YAML::Mark mark;
+};
+
+/// The reader proper: one pass over the sections, in the order of scenario.h.
+class ScenarioReader {
+ public:
+  ScenarioReader(const std::string& text, const std::string& source, const ScenarioOverrides& overrides)
+      : text_(text), source_(source), overrides_(overrides) {}
+
+  Model read() {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text_);
+    } catch (const YAML::ParserException& e) {
+      source_.fail(e.mark, "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+      source_.fail(e.mark, "cannot parse the scenario: " + e.msg);
+    }
+    if (!root.IsDefined() || root.IsNull())
+      source_.fail(YAML::Mark::null_mark(), "empty scenario: it needs at least a `bodies` section");
+    const MapReader top(source_, root, "scenario");
+    top.allow({"options", "bodies", "frames", "springs", "loads", "joints", "contacts"},
+              "a scenario (its sections)");
+    read_options(top);
+    for_each(top, "bodies", [&](const MapReader& m) { read_body(m); });
+    add_frame_name(kGround, YAML::Mark::null_mark());
+    builder_.add_frame(kGround, -1, Vec3::Zero());
+    for_each(top, "frames", [&](const MapReader& m) { read_frame(m); });
+    for_each(top, "springs", [&](const MapReader& m) { read_spring(m); });
+    for_each(top, "loads", [&](const MapReader& m) { read_load(m); });
+    for_each(top, "joints", [&](const MapReader& m) { read_joint(m); });
+    for_each(top, "contacts", [&](const MapReader& m) { read_contact(m); });
+    builder_.set_description(text_);
+    try {
+      return builder_.build();
+    } catch (const std::invalid_argument& e) {  // ModelError and time-function errors
+      throw ScenarioError(source_.at(place_of(e.what())) + ": " + e.what());
+    }
+  }
+
+ private:
+  template <class Fn>
+  void for_each(const MapReader& top, const std::string& section, Fn fn) {
+    if (!top.has(section)) return;
+    const YAML::Node& list = top.required(section);
+    if (list.IsNull()) return;
+    if (!list.IsSequence())
+      top.fail(section, "", "expected a list of " + section + " (items starting with '- '), got " +
+                                describe(list));
+    size_t i = 0;
+    for (const YAML::Node& item : list) fn(MapReader(source_, item, section + "[" + std::to_string(i++) + "]"));
+  }
+
+  /// The element's name; unique within its section and not the reserved `ground`.
+  std::string element_name(const MapReader& m, std::set<std::string>& used, const std::string& kind) {
+    const std::string name = m.text("name");
+    if (name == kGround) m.fail("name", "", "'ground' is reserved for the world frame");
+    if (!used.insert(name).second) m.fail("name", "", "a " + kind + " named '" + name + "' exists already");
+    return name;
+  }
+
+  void add_frame_name(const std::string& name, const YAML::Mark& mark) {
+    frame_names_.push_back(name);
+    places_.push_back({"frame '" + name + "'", mark});
+  }
+
+  /// The index of the frame named by `key`.
+  int frame_ref(const MapReader& m, const std::string& key) {
+    const std::string name = m.text(key);
+    const int index = builder_.find_frame(name);
+    if (index < 0)
+      m.fail(key, "", "unknown frame '" + name + "'" + suggestion(name, frame_names_) +
+                          "; frames are the bodies' own frames, 'ground' and those of `frames`: " +
+                          join(frame_names_));
+    return index;
+  }
+
+  /// An orientation: an angle about z [rad] (planar convenience), a unit quaternion
+  /// [w, x, y, z], or {axis: [x, y, z], angle: rad}. Kept in the form given, so that the model gets
+  /// the same numbers as one built in C++ from that form.
+  struct Orientation {
+    bool is_quaternion = false;
+    Eigen::Quaterniond p = Eigen::Quaterniond::Identity();
+    Eigen::AngleAxisd aa = Eigen::AngleAxisd(0.0, Vec3::UnitZ());
+    Eigen::Matrix3d matrix() const { return is_quaternion ? p.toRotationMatrix() : aa.toRotationMatrix(); }
+    Eigen::Quaterniond quaternion() const { return is_quaternion ? p : Eigen::Quaterniond(aa); }
+  };
+
+  Orientation orientation(const MapReader& m, const std::string& key) {
+    const YAML::Node& v = m.required(key);
+    Orientation o;
+    if (v.IsScalar()) {
+      o.aa = Eigen::AngleAxisd(m.to_number(v, key, "rad"), Vec3::UnitZ());
+    } else if (v.IsSequence()) {
+      o.is_quaternion = true;
+      o.p = quaternion(m, m.to_numbers(v, key, "quaternion w, x, y, z", {4}), v, key);
+    } else {
+      const MapReader aa(source_, v, m.where() + ": " + key);
+      aa.allow({"axis", "angle"}, "an axis-angle orientation");
+      const std::vector<double> a = aa.numbers("axis", "-", {3});
+      const Vec3 axis(a[0], a[1], a[2]);
+      if (!(axis.norm() > 0.0)) aa.fail("axis", "-", "must be a non-zero vector");
+      o.aa = Eigen::AngleAxisd(aa.number("angle", "rad"), axis.normalized());
+    }
+    return o;
+  }
+
+  /// The unit quaternion p[offset..offset+3] = (w, x, y, z), normalised after a check of its norm.
+  Eigen::Quaterniond quaternion(const MapReader& m, const std::vector<double>& v, const YAML::Node& at,
+                                const std::string& key, size_t offset = 0) {
+    const Eigen::Quaterniond p(v[offset], v[offset + 1], v[offset + 2], v[offset + 3]);
+    if (std::abs(p.norm() - 1.0) > kQuaternionNormTolerance)
+      m.fail_at(at, key, "",
+                "the quaternion (w, x, y, z) must have unit norm (within " + num(kQuaternionNormTolerance) +
+                    "), got |p| = " + num(p.norm()));
+    return p.normalized();
+  }
+
+  void read_options(const MapReader& top) {
+    Options& o = builder_.options();
+    YAML::Mark options_mark = YAML::Mark::null_mark();
+    if (top.has("options")) {
+      const MapReader m = top.sub("options");
+      options_mark = m.mark();
+      m.allow({"dt", "t_end", "t0", "integrator", "theta", "gamma", "delassus", "solver", "policy",
+               "position_correction", "gap_stabilisation", "gravity", "output_interval",
+               "flush_interval"},
+              "options");
+      o.dt = m.number("dt", "s", o.dt);
+      o.t_end = m.number("t_end", "s", o.t_end);
+      o.t0 = m.number("t0", "s", o.t0);
+      const std::string integrator =
+          m.choice("integrator", {"moreau-jean-theta", "moreau-midpoint", "half-explicit"}, "moreau-jean-theta");
+      o.integrator = integrator == "moreau-midpoint" ? IntegratorKind::kMoreauMidpoint
+                     : integrator == "half-explicit" ? IntegratorKind::kHalfExplicit
+                                                     : IntegratorKind::kMoreauJeanTheta;
+      o.theta = m.number("theta", "-", o.theta);
+      o.gamma = m.number("gamma", "-", o.gamma);
+      o.delassus = m.choice("delassus", {"sparse", "dense"}, "sparse") == "dense" ? DelassusMethod::kDense
+                                                                                 : DelassusMethod::kSparse;
+      if (m.has("solver")) {
+        const MapReader s = m.sub("solver");
+        s.allow({"method", "alpha", "tol_La", "tol_residual", "max_iterations", "local_iterations",
+                 "tol_fclib"},
+                "solver options");
+        ProxOptions& p = o.prox;
+        p.method = s.choice("method", {"gauss-seidel", "jacobi"}, "gauss-seidel") == "jacobi"
+                       ? ProxMethod::kJacobi
+                       : ProxMethod::kGaussSeidel;
+        p.alpha = s.number("alpha", "-", p.alpha);
+        p.tol_La = s.number("tol_La", "N s", p.tol_La);
+        p.tol_residual = s.number("tol_residual", "m/s", p.tol_residual);
+        p.max_iterations = s.integer("max_iterations", p.max_iterations);
+        p.local_iterations = s.integer("local_iterations", p.local_iterations);
+        p.tol_fclib = s.number("tol_fclib", "-", p.tol_fclib);
+      }
+      const std::string policy = m.choice("policy", {"warn", "retry", "stop"}, "warn");
+      o.policy = policy == "retry"  ? NonConvergencePolicy::kRetry
+                 : policy == "stop" ? NonConvergencePolicy::kStop
+                                    : NonConvergencePolicy::kWarn;
+      o.position_correction = m.boolean("position_correction", o.position_correction);
+      o.gap_stabilisation = m.number("gap_stabilisation", "-", o.gap_stabilisation);
+      o.gravity = m.vector3("gravity", "m/s^2", o.gravity);
+      o.output_interval = m.number("output_interval", "s", o.output_interval);
+      o.flush_interval = m.number("flush_interval", "s", o.flush_interval);
+      dt_mark_ = m.key_mark("dt");
+      output_mark_ = m.has("output_interval") ? m.key_mark("output_interval") : dt_mark_;
+    }
+    std::string from_flags;
+    if (overrides_.t_end) {
+      o.t_end = *overrides_.t_end;
+      from_flags += " (t_end = " + num(o.t_end) + " s from the command line)";
+    }
+    if (overrides_.dt) {
+      o.dt = *overrides_.dt;
+      from_flags += " (dt = " + num(o.dt) + " s from the command line)";
+    }
+    if (!(o.dt > 0.0)) source_.fail(dt_mark_, "options: dt [s]: must be > 0, got " + num(o.dt) + from_flags);
+    if (o.output_interval > 0.0) {
+      const double n = o.output_interval / o.dt;
+      if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1.0)
+        source_.fail(output_mark_, "options: output_interval [s]: " + num(o.output_interval) +
+                                       " s is not an integer multiple of the step dt = " + num(o.dt) +
+                                       " s" + from_flags);
+    }
+    try {
+      validate(o);
+    } catch (const std::invalid_argument& e) {
+      source_.fail(options_mark, e.what() + from_flags);
+    }
+  }
+
+  void read_body(const MapReader& m) {
+    const std::string name = element_name(m, body_names_, "body");
+    const std::string type = m.choice("type", {"planar", "spatial"});
+    const Strings common{"name", "type", "mass", "inertia", "position", "velocity", "q0", "u0", "gravity"};
+    Strings allowed = common;
+    if (type == "planar") {
+      allowed.insert(allowed.end(), {"angle"});
+    } else {
+      allowed.insert(allowed.end(), {"orientation", "angular_velocity"});
+    }
+    m.allow(allowed, "a " + type + " body");
+    const double mass = m.number("mass", "kg");
+    auto exclusive = [&](const std::string& a, const Strings& others) {
+      for (const std::string& b : others)
+        if (m.has(a) && m.has(b)) m.fail(a, "", "give either '" + a + "' or '" + b + "', not both");
+    };
+    int index = -1;
+    if (type == "planar") {
+      const YAML::Node& Jn = m.required("inertia", "kg m^2");
+      if (!Jn.IsScalar())
+        m.fail("inertia", "kg m^2", "a planar body takes one number, the moment of inertia about z, got " +
+                                        describe(Jn));
+      const double J = m.to_number(Jn, "inertia", "kg m^2");
+      exclusive("q0", {"position", "angle"});
+      exclusive("u0", {"velocity"});
+      Vec3 q0 = Vec3::Zero(), u0 = Vec3::Zero();
+      if (m.has("q0")) {
+        const auto v = m.numbers("q0", "m, m, rad", {3});
+        q0 = Vec3(v[0], v[1], v[2]);
+      } else {
+        if (m.has("position")) {
+          const auto v = m.numbers("position", "m", {2});
+          q0.head<2>() << v[0], v[1];
+        }
+        q0(2) = m.number("angle", "rad", 0.0);
+      }
+      const std::string u_key = m.has("u0") ? "u0" : "velocity";
+      if (m.has(u_key)) {
+        const auto v = m.numbers(u_key, "m/s, m/s, rad/s", {3});
+        u0 = Vec3(v[0], v[1], v[2]);
+      }
+      index = builder_.add_planar_body(name, mass, J, q0, u0);
+    } else {
+      const YAML::Node& In = m.required("inertia", "kg m^2");
+      Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+      if (In.IsSequence() && In.size() == 3 && In[0].IsSequence()) {
+        for (int r = 0; r < 3; ++r) {
+          const auto row = m.to_numbers(In[r], "inertia", "kg m^2", {3});
+          for (int c = 0; c < 3; ++c) I(r, c) = row[static_cast<size_t>(c)];
+        }
+      } else {
+        const auto d = m.to_numbers(In, "inertia", "kg m^2 (3 principal moments or 3 rows of 3)", {3});
+        I.diagonal() << d[0], d[1], d[2];
+      }
+      exclusive("q0", {"position", "orientation"});
+      exclusive("u0", {"velocity", "angular_velocity"});
+      Vec3 r0 = Vec3::Zero(), v0 = Vec3::Zero(), omega0 = Vec3::Zero();
+      Eigen::Quaterniond R0 = Eigen::Quaterniond::Identity();
+      if (m.has("q0")) {
+        const auto v = m.numbers("q0", "m, m, m, -, -, -, -", {7});
+        r0 << v[0], v[1], v[2];
+        R0 = quaternion(m, v, m.required("q0"), "q0", 3);
+      } else {
+        r0 = m.vector3("position", "m", r0);
+        if (m.has("orientation")) R0 = orientation(m, "orientation").quaternion();
+      }
+      if (m.has("u0")) {
+        const auto v = m.numbers("u0", "m/s, m/s, m/s, rad/s, rad/s, rad/s", {6});
+        v0 << v[0], v[1], v[2];
+        omega0 << v[3], v[4], v[5];
+      } else {
+        v0 = m.vector3("velocity", "m/s", v0);
+        omega0 = m.vector3("angular_velocity", "rad/s", omega0);
+      }
+      index = builder_.add_spatial_body(name, mass, I, r0, R0, v0, omega0);
+    }
+    if (!m.boolean("gravity", true)) builder_.set_body_gravity(index, false);
+    places_.push_back({"body '" + name + "'", m.mark()});
+    add_frame_name(name, m.mark());
+  }
+
+  void read_frame(const MapReader& m) {
+    std::set<std::string> unused;
+    const std::string name = element_name(m, unused, "frame");
+    m.allow({"name", "body", "position", "orientation"}, "a frame");
+    if (builder_.find_frame(name) >= 0)
+      m.fail("name", "", "frame '" + name + "' exists already" +
+                             (builder_.find_body(name) >= 0 ? " (the own frame of body '" + name + "')" : ""));
+    const std::string body_name = m.text("body");
+    int body = -1;
+    if (body_name != kGround) {
+      body = builder_.find_body(body_name);
+      if (body < 0) {
+        const Strings bodies(body_names_.begin(), body_names_.end());
+        m.fail("body", "", "unknown body '" + body_name + "'" + suggestion(body_name, bodies) +
+                               "; bodies: " + join(bodies) + ", or 'ground'");
+      }
+    }
+    Vec3 r = Vec3::Zero();
+    if (m.has("position")) {
+      const auto v = m.numbers("position", "m", {2, 3});
+      r << v[0], v[1], v.size() == 3 ? v[2] : 0.0;
+    }
+    const Eigen::Matrix3d R = m.has("orientation") ? orientation(m, "orientation").matrix() : Eigen::Matrix3d::Identity();
+    builder_.add_frame(name, body, r, R);
+    add_frame_name(name, m.mark());
+  }
+
+  void read_spring(const MapReader& m) {
+    SpringDamper s;
+    s.name = element_name(m, spring_names_, "spring");
+    m.allow({"name", "frame1", "frame2", "k", "d", "l0"}, "a spring-damper");
+    s.frame1 = frame_ref(m, "frame1");
+    s.frame2 = frame_ref(m, "frame2");
+    s.k = m.number("k", "N/m");
+    s.d = m.number("d", "N s/m", 0.0);
+    s.l0 = m.number("l0", "m", 0.0);
+    builder_.add_spring(s);
+    places_.push_back({"spring-damper '" + s.name + "'", m.mark()});
+  }
+
+  TimeFunction read_shape(const MapReader& load) {
+    const MapReader m = load.sub("shape");
+    TimeFunction f;
+    const std::string kind = m.choice("kind", {"constant", "step", "ramp", "sine", "pulse", "table"}, "constant");
+    const Strings keys = kind == "constant" ? Strings{"kind", "a"}
+                         : kind == "step"   ? Strings{"kind", "a", "t0"}
+                         : kind == "ramp"   ? Strings{"kind", "a", "t0", "T"}
+                         : kind == "sine"   ? Strings{"kind", "a", "t0", "frequency", "phase"}
+                         : kind == "pulse"  ? Strings{"kind", "a", "t0", "T"}
+                                            : Strings{"kind", "t", "f"};
+    m.allow(keys, "a " + kind + " time function");
+    f.a = m.number("a", "-", 1.0);
+    f.t0 = m.number("t0", "s", 0.0);
+    if (kind == "constant") f.kind = TimeFunctionKind::kConstant;
+    if (kind == "step") f.kind = TimeFunctionKind::kStep;
+    if (kind == "ramp" || kind == "pulse") {
+      f.kind = kind == "ramp" ? TimeFunctionKind::kRamp : TimeFunctionKind::kPulse;
+      f.T = m.number("T", "s");
+    }
+    if (kind == "sine") {
+      f.kind = TimeFunctionKind::kSine;
+      f.frequency = m.number("frequency", "Hz");
+      f.phase = m.number("phase", "rad", 0.0);
+    }
+    if (kind == "table") {
+      f.kind = TimeFunctionKind::kTable;
+      f.table_t = m.numbers("t", "s", {});
+      f.table_f = m.numbers("f", "-", {});
+      if (f.table_f.size() != f.table_t.size())
+        m.fail("f", "-", "needs as many values as `t` has times (" + std::to_string(f.table_t.size()) +
+                             "), got " + std::to_string(f.table_f.size()));
+    }
+    try {
+      validate(f, m.where());
+    } catch (const std::invalid_argument& e) {
+      source_.fail(m.mark(), e.what());
+    }
+    return f;
+  }
+
+  void read_load(const MapReader& m) {
+    ExternalLoad l;
+    l.name = element_name(m, load_names_, "load");
+    m.allow({"name", "frame", "force", "torque", "shape", "rotating"}, "a load");
+    l.frame = frame_ref(m, "frame");
+    l.F0 = m.vector3("force", "N", Vec3::Zero());
+    if (m.has("torque")) {
+      const YAML::Node& t = m.required("torque");
+      l.M0 = t.IsScalar() ? Vec3(0.0, 0.0, m.to_number(t, "torque", "N m")) : m.vector3("torque", "N m", l.M0);
+    }
+    if (!m.has("force") && !m.has("torque")) m.fail_here("needs a `force` [N] or a `torque` [N m]");
+    if (m.has("shape")) l.shape = read_shape(m);
+    if (m.has("rotating")) {
+      const MapReader r = m.sub("rotating");
+      r.allow({"speed", "phase"}, "a rotating load");
+      l.rotating = true;
+      l.Omega_F = r.number("speed", "rad/s");
+      l.phase_F = r.number("phase", "rad", 0.0);
+    }
+    builder_.add_load(l);
+    places_.push_back({"load '" + l.name + "'", m.mark()});
+  }
+
+  void read_joint(const MapReader& m) {
+    Joint j;
+    j.name = element_name(m, joint_names_, "joint");
+    m.allow({"name", "type", "frame1", "frame2", "viscous"}, "a joint");
+    const std::string type = m.choice("type", {"revolute", "prismatic", "fixed-planar", "spherical", "fixed"});
+    j.kind = type == "revolute"       ? JointKind::kRevolutePlanar
+             : type == "prismatic"    ? JointKind::kPrismaticPlanar
+             : type == "fixed-planar" ? JointKind::kFixedPlanar
+             : type == "spherical"    ? JointKind::kSpherical
+                                      : JointKind::kFixedSpatial;
+    j.frame1 = frame_ref(m, "frame1");
+    j.frame2 = frame_ref(m, "frame2");
+    j.d_viscous = m.number("viscous", type == "prismatic" ? "N s/m" : "N m s", 0.0);
+    builder_.add_joint(j);
+    places_.push_back({"joint '" + j.name + "'", m.mark()});
+  }
+
+  void read_contact(const MapReader& m) {
+    Contact c;
+    c.name = element_name(m, contact_names_, "contact");
+    const std::string type = m.choice("type", {"sphere-plane", "circle-in-circle"});
+    Strings allowed{"name", "type", "frame1", "frame2", "radius1", "friction", "mu", "e"};
+    allowed.push_back(type == "sphere-plane" ? "normal" : "radius2");
+    m.allow(allowed, "a " + type + " contact");
+    c.frame1 = frame_ref(m, "frame1");
+    c.frame2 = frame_ref(m, "frame2");
+    if (type == "sphere-plane") {
+      c.kind = ContactKind::kSpherePlane;
+      c.radius1 = m.number("radius1", "m", 0.0);
+      c.normal = m.vector3("normal", "-", Vec3::UnitY());
+    } else {
+      c.kind = ContactKind::kCircleInCircle;
+      c.radius1 = m.number("radius1", "m");
+      c.radius2 = m.number("radius2", "m");
+    }
+    const std::string friction = m.choice("friction", {"none", "planar", "spatial"}, "none");
+    c.friction = friction == "planar"    ? FrictionKind::kPlanar
+                 : friction == "spatial" ? FrictionKind::kSpatial
+                                         : FrictionKind::kNone;
+    if (c.friction == FrictionKind::kNone && m.has("mu"))
+      m.fail("mu", "-", "has no effect with friction: none; set friction: planar or spatial, or remove mu");
+    if (c.friction != FrictionKind::kNone) c.mu = m.number("mu", "-");
+    c.e = m.number("e", "-", 0.0);
+    builder_.add_contact(c);
+    places_.push_back({"contact '" + c.name + "'", m.mark()});
+  }
+
+  /// The declaration of the element a build() message names (longest match), or no position.
+  YAML::Mark place_of(const std::string& message) const {
+    const Place* best = nullptr;
+    for (const Place& p : places_)
+      if (message.find(p.pattern) != std::string::npos && (!best || p.pattern.size() > best->pattern.size()))
+        best = &p;
+    return best ? best->mark : YAML::Mark::null_mark();
+  }
+
+  const std::string& text_;
+  Source source_;
+  ScenarioOverrides overrides_;
+  ModelBuilder builder_;
+  YAML::Mark dt_mark_ = YAML::Mark::null_mark(), output_mark_ = YAML::Mark::null_mark();
+  std::set<std::string> body_names_, spring_names_, load_names_, joint_names_, contact_names_;
+  Strings frame_names_;
+  std::vector<Place> places_;
+};
+
+}  // namespace
+
+Model parse_scenario(const std::string& text, const std::string& source, const ScenarioOverrides& overrides) {
+  return ScenarioReader(text, source, overrides).read();
+}
+
+Model read_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw ScenarioError("cannot open scenario file '" + path + "': no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ScenarioError("cannot open scenario file '" + path + "': not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError("cannot open scenario file '" + path + "': " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError("cannot read scenario file '" + path + "'");
+  return parse_scenario(text.str(), path, overrides);
+}
+
+std::string default_output_path(const std::string& scenario_path) {
+  return std::filesystem::path(scenario_path).filename().replace_extension(".h5").string();
+}
+
+}  // namespace rubsim
