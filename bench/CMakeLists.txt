@@ -2,3 +2,7 @@
 add_executable(bench_fclib bench_fclib.cpp)
 target_link_libraries(bench_fclib PRIVATE benchmark::benchmark rubsim_contact_kernels rubsim_flags)
 target_compile_definitions(bench_fclib PRIVATE RUBSIM_FCLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/fclib")
+
+# Time stepper on contact-rich models (uses the test model factories).
+add_executable(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/models.cpp)
+target_link_libraries(bench_step PRIVATE benchmark::benchmark rubsim_engine rubsim_flags)

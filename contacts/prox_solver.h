@@ -57,7 +57,8 @@ enum class ProxMethod { kGaussSeidel, kJacobi };
 /// Typed solver options; defaults are what the time stepper uses.
 struct ProxOptions {
   ProxMethod method = ProxMethod::kGaussSeidel;
-  double alpha = 1.0;           ///< relaxation, r_i = alpha / G_ii, 0 < alpha < 2 (Jacobi: <= 1)
+  /// relaxation, r_i = alpha / G_ii, 0 < alpha < 2 (Jacobi: <= 1, less for strongly coupled G)
+  double alpha = 1.0;
   double tol_La = 1e-10;        ///< on the change of La, relative to 1 + |La|_inf [N s]
   double tol_residual = 1e-10;  ///< on law_residual [m/s]
   int max_iterations = 10000;

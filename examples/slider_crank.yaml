@@ -2,8 +2,8 @@
 #
 # Crank (r = 0.1 m, 1 kg) on a ground pivot, connecting rod (l = 0.3 m, 1.5 kg) pinned to the crank
 # and to a slider (2 kg) that moves along the x axis on a prismatic guide. No gravity; the crank is
-# started at 20 rad/s and the mechanism runs free. The loop has more joint rows (8) than the
-# mechanism has constraints (8 of 9 coordinates, 1 DOF), each solved in one Delassus system with
+# started at 20 rad/s and the mechanism runs free. Three joints and a guide give 8 joint rows for
+# 9 coordinates (one degree of freedom), solved together in one Delassus system with
 # the bilateral law [T 5.10]; the position correction (S9) closes the loop each step.
 # Shows: a closed loop, the prismatic joint, initial velocities consistent with the joints.
 #
