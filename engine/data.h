@@ -51,6 +51,8 @@ struct BodyBlock {
   std::vector<int> touched;       ///< local DOFs that constraint rows act on (sorted)
   Eigen::MatrixXd C;              ///< compliance (Mhat^-1)[touched, touched] [1/kg]
   Eigen::VectorXd rhs, sol;       ///< workspace for one solve, size nu
+  double Omega_factor = 0.0;      ///< spin speed Mhat was factorised at [rad/s] (spinning bodies)
+  bool factored = false;          ///< holds a factor of Mhat
 };
 
 /// Entry of the fixed sparsity pattern of G: rows i, j share body `body`.

@@ -1,9 +1,12 @@
 // (S2) smooth forces h, (S3) iteration matrix and factor, (S5) free velocity, (S7) impulses.
 //
-//   h = sum_bodies [m g ; -omega x I omega]  (rigid)   +   f - D u - K q  (linear)
+//   h = sum_bodies [m g ; -omega x I omega]  (rigid)
+//       + f - (D + Omega G) u - (K + Omega K_c + Omega' N_B) q     (linear; Omega = 0 unless spinning)
 //       + springs, external loads, viscous joint friction, user force elements
-//   (S3) Mhat = M + theta dt D + theta^2 dt^2 K   (linear bodies; rigid bodies: Mhat = M)
-//   (S5) u_free = u + Mhat^-1 dt (h - theta dt K u)                [Moreau-Jean, theta in [0.5, 1]]
+//   (S3) Mhat = M + theta dt D_f + theta^2 dt^2 K_f   (linear bodies; rigid bodies: Mhat = M)
+//        D_f = D + Omega_f G, K_f = K + Omega_f K_c at the speed Omega_f of the factorisation,
+//        refactorised when |Omega - Omega_f| > refactor_tolerance max(|Omega_f|, 1 rad/s)
+//   (S5) u_free = u + Mhat^-1 dt (h - theta dt K_f u)              [Moreau-Jean, theta in [0.5, 1]]
 //   (S7) u      = u_free + Mhat^-1 W La
 #include <Eigen/Geometry>
 #include <cmath>
@@ -32,11 +35,20 @@ void compute_h(const Model& model, Data& data) {
         hb.tail<3>() -= omega.cross(b.I * omega);  // gyroscopic, body frame
         break;
       }
-      case BodyKind::kLinear:
+      case BodyKind::kLinear: {
+        const auto u = data.u.segment(b.u_offset, b.nu);
+        const auto q = data.q.segment(b.q_offset, b.nq);
         hb += b.f_lin;
-        hb.noalias() -= b.D_lin * data.u.segment(b.u_offset, b.nu);
-        hb.noalias() -= b.K_lin * data.q.segment(b.q_offset, b.nq);
+        hb.noalias() -= b.D_lin * u;
+        hb.noalias() -= b.K_lin * q;
+        if (b.spins) {
+          const double Omega = b.spin(data.t_eval), Omega_dot = b.spin.derivative(data.t_eval);
+          hb.noalias() -= Omega * (b.G_lin * u);
+          hb.noalias() -= Omega * (b.Kc_lin * q);
+          hb.noalias() -= Omega_dot * (b.NB_lin * q);
+        }
         break;
+      }
     }
   }
   for (const SpringDamper& s : model.springs) {
@@ -81,14 +93,26 @@ void compute_h(const Model& model, Data& data) {
 
 void factorize(const Model& model, Data& data) {
   const Options& o = model.options;
-  if (data.factor_valid && data.factor_dt == o.dt) return;  // (S3) reuse: Mhat is constant
   const double theta = implicit_theta(o);
+  bool any = false;
   for (size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     BodyBlock& block = data.blocks[i];
+    // (S3) reuse the factor while Mhat is unchanged: constant, or a spin speed within tolerance
+    double Omega = 0.0;
+    if (b.spins) Omega = b.spin(data.t_eval);
+    const bool stale = !block.factored || data.factor_dt != o.dt ||
+                       (b.spins && std::abs(Omega - block.Omega_factor) >
+                                       o.refactor_tolerance * std::max(std::abs(block.Omega_factor), 1.0));
+    if (!stale) continue;
+    any = true;
+    block.factored = true;
+    block.Omega_factor = Omega;
     if (b.kind == BodyKind::kLinear) {
+      const Eigen::SparseMatrix<double> D_f = b.D_lin + Omega * b.G_lin;
+      const Eigen::SparseMatrix<double> K_f = b.K_lin + Omega * b.Kc_lin;
       const Eigen::SparseMatrix<double> Mhat =
-          b.M_lin + (theta * o.dt) * b.D_lin + (theta * theta * o.dt * o.dt) * b.K_lin;
+          b.M_lin + (theta * o.dt) * D_f + (theta * theta * o.dt * o.dt) * K_f;
       const bool symmetric = (Eigen::SparseMatrix<double>(Mhat.transpose()) - Mhat).norm() <=
                              1e-14 * Mhat.norm();
       if (block.sparse.size() != b.nu || block.sparse.symmetric() != symmetric)
@@ -113,6 +137,7 @@ void factorize(const Model& model, Data& data) {
       for (int l = 0; l < nt; ++l) block.C(l, k) = block.sol(block.touched[static_cast<size_t>(l)]);
     }
   }
+  if (!any) return;
   data.factor_valid = true;
   data.factor_dt = o.dt;
   ++data.run_stats.factorisations;
@@ -144,10 +169,14 @@ void free_velocity(const Model& model, Data& data) {
   Eigen::VectorXd& rhs = data.scratch_nu;
   rhs = o.dt * data.h;  // (S5)
   if (theta > 0.0) {
-    for (const Body& b : model.bodies)
-      if (b.kind == BodyKind::kLinear)
-        rhs.segment(b.u_offset, b.nu).noalias() -=
-            (theta * o.dt * o.dt) * (b.K_lin * data.u.segment(b.u_offset, b.nu));
+    for (size_t i = 0; i < model.bodies.size(); ++i) {
+      const Body& b = model.bodies[i];
+      if (b.kind != BodyKind::kLinear) continue;
+      const auto u = data.u.segment(b.u_offset, b.nu);
+      auto r = rhs.segment(b.u_offset, b.nu);
+      r.noalias() -= (theta * o.dt * o.dt) * (b.K_lin * u);
+      if (b.spins) r.noalias() -= (theta * o.dt * o.dt * data.blocks[i].Omega_factor) * (b.Kc_lin * u);
+    }
   }
   solve_mhat(model, data, rhs, data.u_free);
   data.u_free += data.u;

@@ -107,6 +107,7 @@ void evaluate_frame(const Model& model, const Data& data, const Frame& frame, Fr
     F.v += F.J_T.col(k) * data.u(F.dof[k]);
     F.omega += F.J_R.col(k) * data.u(F.dof[k]);
   }
+  if (frame.spinning) F.j_R = b.spin(data.t_eval) * F.R.col(2);  // prescribed spin, explicit
   F.v += F.j_T;
   F.omega += F.j_R;
   (void)u;

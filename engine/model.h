@@ -36,9 +36,13 @@ struct Body {
                                                       ///< planar bodies use I(2,2)
   Eigen::VectorXd q0, u0;                             ///< initial state, sizes nq, nu
   bool gravity = true;                                ///< subject to Options::gravity
-  // Linear bodies: M u' = f - D u - K q, constant sparse n x n matrices, and a frame at each node.
+  // Linear bodies: M u' = f - (D + Omega G) u - (K + Omega K_c + Omega' N_B) q, constant sparse
+  // n x n matrices; the speed terms only when the body spins (a rotor, [T 2.35, 2.39]).
   Eigen::SparseMatrix<double> M_lin, D_lin, K_lin;    ///< [kg], [N s/m], [N/m] (generalised)
   Eigen::VectorXd f_lin;                              ///< constant generalised force [N]
+  bool spins = false;                                 ///< prescribed spin Omega(t) below
+  TimeFunction spin;                                  ///< Omega(t) [rad/s]
+  Eigen::SparseMatrix<double> G_lin, Kc_lin, NB_lin;  ///< per unit Omega, Omega, Omega' (may be empty)
   // Layout, set by ModelBuilder::build.
   int q_offset = 0, u_offset = 0, nq = 0, nu = 0;
 };
@@ -52,6 +56,8 @@ struct Frame {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();        ///< orientation in the body frame
   std::array<int, 3> translation_dof{{-1, -1, -1}};       ///< linear body: local DOF of x, y, z
   std::array<int, 3> rotation_dof{{-1, -1, -1}};          ///< linear body: small rotations about x, y, z
+  bool spinning = false;  ///< adds the body's prescribed spin Omega(t) about this frame's z axis
+                          ///< to its angular velocity (explicit time dependence j_R)
 };
 
 /// Point-to-point linear spring-damper between two frames: f = k (l - l0) + d l'.
@@ -147,6 +153,8 @@ struct Options {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< [m/s^2]
   double output_interval = 1e-3;      ///< [s], an integer multiple of dt; 0: no output
   double flush_interval = 0.1;        ///< [s] of simulated time between file flushes
+  double refactor_tolerance = 1e-3;   ///< refactorise a spinning body's Mhat when Omega changed by
+                                      ///< more than this fraction of max(|Omega|, 1 rad/s) [-]
 };
 
 /// User-extensible force element (one level of virtual interface, design: users extend here).

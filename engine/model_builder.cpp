@@ -124,8 +124,9 @@ int ModelBuilder::add_frame(const std::string& name, int body, const Eigen::Vect
 
 int ModelBuilder::add_node_frame(const std::string& name, int body, const Eigen::Vector3d& r_ref,
                                  const std::array<int, 3>& translation_dof,
-                                 const std::array<int, 3>& rotation_dof) {
+                                 const std::array<int, 3>& rotation_dof, bool spinning) {
   Frame f;
+  f.spinning = spinning;
   f.name = name;
   f.body = body;
   f.r = r_ref;
@@ -133,6 +134,19 @@ int ModelBuilder::add_node_frame(const std::string& name, int body, const Eigen:
   f.rotation_dof = rotation_dof;
   model_.frames.push_back(f);
   return static_cast<int>(model_.frames.size()) - 1;
+}
+
+void ModelBuilder::set_spin(int body, const TimeFunction& Omega, const Eigen::SparseMatrix<double>& G,
+                            const Eigen::SparseMatrix<double>& K_c,
+                            const Eigen::SparseMatrix<double>& N_B) {
+  if (body < 0 || body >= static_cast<int>(model_.bodies.size()))
+    fail("set_spin: no body " + std::to_string(body));
+  Body& b = model_.bodies[static_cast<size_t>(body)];
+  b.spins = true;
+  b.spin = Omega;
+  b.G_lin = G;
+  b.Kc_lin = K_c;
+  b.NB_lin = N_B;
 }
 
 int ModelBuilder::add_spring(const SpringDamper& spring) {
@@ -235,10 +249,17 @@ Model ModelBuilder::build() {
         if (b.K_lin.rows() != n || b.K_lin.cols() != n)
           fail(who + ": stiffness matrix must be " + std::to_string(n) + " x " + std::to_string(n));
         if (b.f_lin.size() == 0) b.f_lin = Eigen::VectorXd::Zero(n);
+        for (Eigen::SparseMatrix<double>* X : {&b.G_lin, &b.Kc_lin, &b.NB_lin}) {
+          if (X->size() == 0) X->resize(n, n);
+          if (X->rows() != n || X->cols() != n)
+            fail(who + ": speed-proportional matrices must be " + std::to_string(n) + " x " + std::to_string(n));
+        }
+        if (b.spins) validate(b.spin, who + ": spin");
         if (b.f_lin.size() != n) fail(who + ": force vector must have " + std::to_string(n) + " entries");
         break;
       }
     }
+    if (b.kind != BodyKind::kLinear && b.spins) fail(who + ": only linear bodies take a prescribed spin");
     if (b.q0.size() != b.nq) fail(who + ": initial position needs " + std::to_string(b.nq) + " entries");
     if (b.u0.size() != b.nu) fail(who + ": initial velocity needs " + std::to_string(b.nu) + " entries");
     if (!b.q0.allFinite() || !b.u0.allFinite()) fail(who + ": initial state must be finite");
@@ -261,6 +282,7 @@ Model ModelBuilder::build() {
       fail(who + ": orientation must be a rotation matrix");
     if (f.body >= 0) {
       const Body& b = model.bodies[static_cast<size_t>(f.body)];
+      if (f.spinning && !b.spins) fail(who + ": marked spinning but body '" + b.name + "' has no spin");
       for (int k = 0; k < 3; ++k) {
         for (int dof : {f.translation_dof[k], f.rotation_dof[k]}) {
           if (dof != -1 && b.kind != BodyKind::kLinear)

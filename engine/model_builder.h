@@ -34,13 +34,17 @@ class ModelBuilder {
                       const Eigen::SparseMatrix<double>& D, const Eigen::SparseMatrix<double>& K,
                       const Eigen::VectorXd& f, const Eigen::VectorXd& q0,
                       const Eigen::VectorXd& u0);
+  /// Prescribed spin Omega(t) [rad/s] of a linear body with its speed-proportional matrices
+  /// (gyroscopic G, circulatory K_c, angular-acceleration N_B; empty matrices count as zero).
+  void set_spin(int body, const TimeFunction& Omega, const Eigen::SparseMatrix<double>& G,
+                const Eigen::SparseMatrix<double>& K_c, const Eigen::SparseMatrix<double>& N_B);
   /// Frame on body `body` (-1: ground) at r with orientation R in the body frame.
   int add_frame(const std::string& name, int body, const Eigen::Vector3d& r,
                 const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity());
   /// Frame on a node of a linear body, following the given local DOFs (-1: none).
   int add_node_frame(const std::string& name, int body, const Eigen::Vector3d& r_ref,
                      const std::array<int, 3>& translation_dof,
-                     const std::array<int, 3>& rotation_dof);
+                     const std::array<int, 3>& rotation_dof, bool spinning = false);
   int add_spring(const SpringDamper& spring);
   int add_load(const ExternalLoad& load);
   int add_joint(const Joint& joint);

@@ -49,6 +49,41 @@ double TimeFunction::derivative(double t) const {
   return 0.0;
 }
 
+double TimeFunction::integral(double t) const {
+  switch (kind) {
+    case TimeFunctionKind::kConstant: return a * t;
+    case TimeFunctionKind::kStep: return t > t0 ? a * (t - std::max(t0, 0.0)) : 0.0;
+    case TimeFunctionKind::kRamp: {
+      if (T <= 0.0) return t > t0 ? a * (t - t0) : 0.0;
+      if (t <= t0) return 0.0;
+      if (t <= t0 + T) return 0.5 * a * (t - t0) * (t - t0) / T;
+      return 0.5 * a * T + a * (t - t0 - T);
+    }
+    case TimeFunctionKind::kSine: {
+      if (t <= t0 || frequency == 0.0) return t > t0 ? a * std::sin(phase) * (t - t0) : 0.0;
+      const double w = kTwoPi * frequency;
+      return a / w * (std::cos(w * t0 + phase) - std::cos(w * t + phase));
+    }
+    case TimeFunctionKind::kPulse:
+      return a * std::max(0.0, std::min(t, t0 + T) - std::max(t0, 0.0)) * (t > t0 ? 1.0 : 0.0);
+    case TimeFunctionKind::kTable: {
+      // Trapezoids from 0 (constant extension before the first point).
+      double sum = 0.0, s_prev = 0.0, f_prev = (*this)(0.0);
+      auto add = [&](double s) {
+        const double f = (*this)(s);
+        sum += 0.5 * (f + f_prev) * (s - s_prev);
+        s_prev = s;
+        f_prev = f;
+      };
+      for (double ti : table_t)
+        if (ti > 0.0 && ti < t) add(ti);
+      add(t);
+      return sum;
+    }
+  }
+  return 0.0;
+}
+
 void validate(const TimeFunction& f, const std::string& owner) {
   auto fail = [&](const std::string& what) {
     throw std::invalid_argument(owner + ": time function '" + to_string(f.kind) + "': " + what);

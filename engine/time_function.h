@@ -25,6 +25,8 @@ struct TimeFunction {
   std::vector<double> table_t, table_f;  ///< (F6) strictly increasing times [s] and values
 
   double operator()(double t) const;
+  /// Integral of f from 0 to t (closed form per kind; the spin angle of a speed profile).
+  double integral(double t) const;
   /// Time derivative df/dt (piecewise; 0 at the jumps of (F2), (F5)).
   double derivative(double t) const;
 };

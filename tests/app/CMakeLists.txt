@@ -1,1 +1,15 @@
-# tests of app/
+# tests of app/: the scenario reader and the `rubsim` program.
+rubsim_add_test(test_app SOURCES test_scenario.cpp LIBS rubsim_app_lib rubsim_test_support)
+target_compile_definitions(test_app PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
+                           RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_app rubsim)
+
+# Every example scenario runs to its end with exit code 0 (examples/README.md).
+file(GLOB rubsim_example_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+foreach(scenario ${rubsim_example_scenarios})
+  get_filename_component(example ${scenario} NAME_WE)
+  add_test(NAME example_${example}
+           COMMAND rubsim run ${scenario} -o ${CMAKE_BINARY_DIR}/examples/${example}.h5 --quiet)
+  set_tests_properties(example_${example} PROPERTIES TIMEOUT 120 LABELS example)
+endforeach()
