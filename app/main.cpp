@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   } catch (const rubsim::ModelError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const std::exception& e) {
-    return fail(kExitRunFailed, e.what());
+    return fail(kExitRunFailed, std::string("the run failed: ") + e.what());
   }
   return fail(kExitBadInput, "no subcommand (see rubsim --help)");
 }

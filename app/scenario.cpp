@@ -119,15 +119,15 @@ class MapReader {
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->first.IsScalar())
         source.fail(it->first.Mark(), where_ + ": keys must be plain words, got " + describe(it->first));
-      const std::string key = it->first.Scalar();
-      for (const Entry& e : entries_)
-        if (e.key == key)
-          source.fail(it->first.Mark(), where_ + ": key '" + key + "' given twice (first at " +
-                                            source.at(e.key_mark) + ")");
-      entries_.push_back({key, it->first.Mark(), it->second});
+      entries_.push_back({it->first.Scalar(), it->first.Mark(), it->second});
     }
     if (const Entry* name = find("name"); name && name->value.IsScalar())
       where_ += " '" + name->value.Scalar() + "'";
+    for (size_t i = 0; i < entries_.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (entries_[i].key == entries_[j].key)
+          source.fail(entries_[i].key_mark, where_ + ": key '" + entries_[i].key + "' given twice (first at " +
+                                                source.at(entries_[j].key_mark) + ")");
   }
 
   /// Rejects every key not in `allowed`; `what` names the kind of map for the message.
@@ -213,9 +213,10 @@ class MapReader {
     const std::vector<double> v = numbers(key, unit, {3});
     return Vec3(v[0], v[1], v[2]);
   }
-  /// A nested map (fails if `key` holds something else).
-  MapReader sub(const std::string& key) const {
-    return MapReader(*source_, required(key), where_ + ": " + key);
+  /// A nested map (fails if `key` holds something else), named `where` + ": " + key in messages,
+  /// or `name` if given.
+  MapReader sub(const std::string& key, const std::string& name = "") const {
+    return MapReader(*source_, required(key), name.empty() ? where_ + ": " + key : name);
   }
 
   double to_number(const YAML::Node& node, const std::string& key, const std::string& unit) const {
@@ -383,8 +384,8 @@ class ScenarioReader {
   void read_options(const MapReader& top) {
     Options& o = builder_.options();
     YAML::Mark options_mark = YAML::Mark::null_mark();
-    if (top.has("options")) {
-      const MapReader m = top.sub("options");
+    if (top.has("options") && !top.required("options").IsNull()) {
+      const MapReader m = top.sub("options", "options");
       options_mark = m.mark();
       m.allow({"dt", "t_end", "t0", "integrator", "theta", "gamma", "delassus", "solver", "policy",
                "position_correction", "gap_stabilisation", "gravity", "output_interval",
@@ -658,7 +659,7 @@ class ScenarioReader {
   void read_contact(const MapReader& m) {
     Contact c;
     c.name = element_name(m, contact_names_, "contact");
-    const std::string type = m.choice("type", {"sphere-plane", "circle-in-circle"});
+    const std::string type = m.choice("type", {"sphere-plane", "circle-in-circle", "sphere-sphere"});
     Strings allowed{"name", "type", "frame1", "frame2", "radius1", "friction", "mu", "e"};
     allowed.push_back(type == "sphere-plane" ? "normal" : "radius2");
     m.allow(allowed, "a " + type + " contact");
@@ -669,7 +670,7 @@ class ScenarioReader {
       c.radius1 = m.number("radius1", "m", 0.0);
       c.normal = m.vector3("normal", "-", Vec3::UnitY());
     } else {
-      c.kind = ContactKind::kCircleInCircle;
+      c.kind = type == "circle-in-circle" ? ContactKind::kCircleInCircle : ContactKind::kSphereSphere;
       c.radius1 = m.number("radius1", "m");
       c.radius2 = m.number("radius2", "m");
     }

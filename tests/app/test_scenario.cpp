@@ -66,6 +66,14 @@ int rubsim_exit(const std::string& args, std::string* err = nullptr, std::string
   return WEXITSTATUS(status);
 }
 
+/// x with 17 significant digits: reads back as the same double.
+std::string exact(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
 Model parse(const std::string& text) { return parse_scenario(text, "bad.yaml"); }
 
 double max_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -328,18 +336,20 @@ TEST_CASE("scenario: a YAML slider-crank is the C++ slider-crank, step for step"
   o.t_end = 1.0;
   o.output_interval = 1e-3;
   const Model cpp = test::slider_crank(20.0, o);
-  // examples/slider_crank.yaml with the separate guide frame of the C++ factory.
+  // examples/slider_crank.yaml with the separate guide frame of the C++ factory, and the three
+  // numbers the factory computes (m r^2 / 12, m l^2 / 12, -r omega / l) written to 17 digits.
   std::string text = slurp(kExamples + "slider_crank.yaml");
-  const std::string guide_joint = "frame1: ground,     frame2: slider}";
-  REQUIRE(text.find(guide_joint) != std::string::npos);
-  text.replace(text.find(guide_joint), guide_joint.size(), "frame1: guide, frame2: slider}");
-  text.replace(text.find("frames:\n"), 8, "frames:\n  - {name: guide, body: ground}\n");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("frame1: ground,     frame2: slider}", "frame1: guide, frame2: slider}");
+  replace("frames:\n", "frames:\n  - {name: guide, body: ground}\n");
+  replace("8.33333333333e-4", exact(cpp.bodies[0].I(2, 2)));
+  replace("0.01125", exact(cpp.bodies[1].I(2, 2)));
+  replace("-6.66666666666667", exact(cpp.bodies[1].u0(2)));
   const Model yaml = parse_scenario(text, "slider_crank.yaml");
-  // The factory writes the rod's speed as -vy_pin / l, the file a decimal: equal to 15 digits.
-  REQUIRE(std::abs(yaml.bodies[1].u0(2) - cpp.bodies[1].u0(2)) < 1e-13);
-  Model cpp_same = cpp;
-  cpp_same.bodies[1].u0(2) = yaml.bodies[1].u0(2);
-  require_same_model(yaml, cpp_same, 2000);
+  require_same_model(yaml, cpp, 2000);
 }
 
 TEST_CASE("scenario: every element kind read from YAML equals the C++ model", "[app][scenario]") {
@@ -402,7 +412,7 @@ TEST_CASE("scenario: bad input gives one line with the place and the quantity", 
   SECTION("unknown choice") {
     REQUIRE_THROWS_WITH(parse(ball_with("type: sphere-plane", "type: sphere-plain")),
                         StartsWith("bad.yaml:12:11: contacts[0] 'floor': type: expected one of sphere-plane, "
-                                   "circle-in-circle, got 'sphere-plain'") &&
+                                   "circle-in-circle, sphere-sphere, got 'sphere-plain'") &&
                             Contains("did you mean 'sphere-plane'?"));
   }
   SECTION("negative mass: the builder's message, placed at the element") {
@@ -539,7 +549,7 @@ TEST_CASE("rubsim run: exit codes, output file and the stored scenario", "[app][
     CHECK(ball(ball.rows() - 1, 0) == Approx(0.05));
   }
   SECTION("--quiet prints nothing; the default output is <scenario name>.h5 in the current folder") {
-    const std::filesystem::path dir = std::filesystem::path(output_file("cwd")).parent_path() / "cwd";
+    const std::filesystem::path dir = std::filesystem::path(output_file("quiet.txt")).parent_path() / "cwd";
     std::filesystem::create_directories(dir);
     std::filesystem::remove(dir / "bouncing_ball.h5");
     const std::string out_file = output_file("quiet.txt");

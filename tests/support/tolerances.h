@@ -61,6 +61,12 @@ constexpr double kRollingSlip = 1e-7;
 /// Spin decay of the sliding disk: the normal force includes the centripetal and the tangential
 /// gravity terms of the rocking disk, ~1e-3 here.
 constexpr double kSlipDecay = 0.02;
+/// Full annular rub: radial position error and penetration after the transient [m]; one (S9)
+/// projection per step leaves the second-order remainder ~((Omega dt)^2 c)^2 / c, i.e. round-off.
+constexpr double kRingRadialDrift = 1e-10;
+/// Normal force against the steady-state solution, relative: O(dt) phase error of the load
+/// evaluated at t + theta dt; measured 1.2e-4.
+constexpr double kRingNormalForce = 1e-3;
 /// Joint drift with the position correction over 1e5 steps [m] (one projection per step: the
 /// residual is second order in the step's violation, ~(omega dt)^4 L).
 constexpr double kJointDrift = 1e-8;
