@@ -8,7 +8,6 @@
 // (solver failure under policy `stop`, non-finite state, output trouble during the run).
 // Errors are one line on stderr, "rubsim: error: ...".
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -40,19 +39,23 @@ class InputError : public std::runtime_error {
 
 struct RunArgs {
   std::string scenario;
-  std::string output;            ///< empty: default_output_path(scenario)
-  std::optional<double> t_end;   ///< [s]
-  std::optional<double> dt;      ///< [s]
+  std::string output;           ///< empty: default_output_path(scenario)
+  std::optional<double> t_end;  ///< [s]
+  std::optional<double> dt;     ///< [s]
   bool quiet = false;
 };
 
 void add_run_command(CLI::App& app, RunArgs& args) {
-  CLI::App* run = app.add_subcommand("run", "simulate a scenario file and write its HDF5 time histories");
-  run->add_option("SCENARIO", args.scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
-  run->add_option("-o,--output", args.output,
-                  "HDF5 output file (default: the scenario's file name with .h5, in the current directory)");
+  CLI::App* run =
+      app.add_subcommand("run", "simulate a scenario file and write its HDF5 time histories");
+  run->add_option("SCENARIO", args.scenario, "scenario file (YAML, docs/scenario-format.md)")
+      ->required();
+  run->add_option(
+      "-o,--output", args.output,
+      "HDF5 output file (default: the scenario's file name with .h5, in the current directory)");
   run->add_option("--t-end", args.t_end, "end time [s], replaces options.t_end");
-  run->add_option("--dt", args.dt, "time step [s], replaces options.dt (must divide options.output_interval)");
+  run->add_option("--dt", args.dt,
+                  "time step [s], replaces options.dt (must divide options.output_interval)");
   run->add_flag("-q,--quiet", args.quiet, "no progress lines and no summary");
 }
 
@@ -63,7 +66,8 @@ int run_command(const RunArgs& args) {
   overrides.t_end = args.t_end;
   overrides.dt = args.dt;
   const rubsim::Model model = rubsim::read_scenario(args.scenario, overrides);
-  const std::string output = args.output.empty() ? rubsim::default_output_path(args.scenario) : args.output;
+  const std::string output =
+      args.output.empty() ? rubsim::default_output_path(args.scenario) : args.output;
   {
     // Refuse an unwritable output path as bad input, before the run (HDF5 truncates it anyway).
     std::ofstream probe(output, std::ios::app | std::ios::binary);
@@ -75,9 +79,8 @@ int run_command(const RunArgs& args) {
   run.progress = !args.quiet;
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
   if (!args.quiet) {
-    std::cout << rubsim::format_summary(summary)
-              << "output:                " << (model.output_every > 0 ? output : "none (output_interval: 0)")
-              << "\n";
+    std::cout << rubsim::format_summary(summary) << "output:                "
+              << (model.output_every > 0 ? output : "none (output_interval: 0)") << "\n";
   }
   return kExitOk;
 }

@@ -38,8 +38,7 @@ std::string num(double x) {
 std::string join(const Strings& items, size_t max_items = kMaxListedNames) {
   std::string out;
   for (size_t i = 0; i < items.size() && i < max_items; ++i) out += (i ? ", " : "") + items[i];
-  if (items.size() > max_items)
-    out += ", ... (" + std::to_string(items.size()) + " in all)";
+  if (items.size() > max_items) out += ", ... (" + std::to_string(items.size()) + " in all)";
   return out;
 }
 
@@ -76,11 +75,16 @@ std::string suggestion(const std::string& given, const Strings& candidates) {
 /// What a node holds, for "expected ..., got ..." messages.
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Undefined: return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Undefined:
+      return "nothing";
   }
   return "?";
 }
@@ -118,7 +122,8 @@ class MapReader {
       source.fail(node.Mark(), where_ + ": expected a map of keys, got " + describe(node));
     for (auto it = node.begin(); it != node.end(); ++it) {
       if (!it->first.IsScalar())
-        source.fail(it->first.Mark(), where_ + ": keys must be plain words, got " + describe(it->first));
+        source.fail(it->first.Mark(),
+                    where_ + ": keys must be plain words, got " + describe(it->first));
       entries_.push_back({it->first.Scalar(), it->first.Mark(), it->second});
     }
     if (const Entry* name = find("name"); name && name->value.IsScalar())
@@ -126,7 +131,8 @@ class MapReader {
     for (size_t i = 0; i < entries_.size(); ++i)
       for (size_t j = 0; j < i; ++j)
         if (entries_[i].key == entries_[j].key)
-          source.fail(entries_[i].key_mark, where_ + ": key '" + entries_[i].key + "' given twice (first at " +
+          source.fail(entries_[i].key_mark, where_ + ": key '" + entries_[i].key +
+                                                "' given twice (first at " +
                                                 source.at(entries_[j].key_mark) + ")");
   }
 
@@ -136,7 +142,8 @@ class MapReader {
       if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
         source_->fail(e.key_mark, where_ + ": unknown key '" + e.key + "'" +
                                       (what.empty() ? "" : " for " + what) +
-                                      suggestion(e.key, allowed) + "; allowed keys: " + join(allowed, 100));
+                                      suggestion(e.key, allowed) +
+                                      "; allowed keys: " + join(allowed, 100));
   }
 
   const std::string& where() const { return where_; }
@@ -150,12 +157,15 @@ class MapReader {
   /// The value of `key`; fails naming the key and its unit if absent.
   const YAML::Node& required(const std::string& key, const std::string& unit = "") const {
     const Entry* e = find(key);
-    if (!e) source_->fail(node_.Mark(), where_ + ": missing required key '" + with_unit(key, unit) + "'");
+    if (!e)
+      source_->fail(node_.Mark(), where_ + ": missing required key '" + with_unit(key, unit) + "'");
     return e->value;
   }
-  [[noreturn]] void fail(const std::string& key, const std::string& unit, const std::string& what) const {
+  [[noreturn]] void fail(const std::string& key, const std::string& unit,
+                         const std::string& what) const {
     const Entry* e = find(key);
-    source_->fail(e ? e->value.Mark() : node_.Mark(), where_ + ": " + with_unit(key, unit) + ": " + what);
+    source_->fail(e ? e->value.Mark() : node_.Mark(),
+                  where_ + ": " + with_unit(key, unit) + ": " + what);
   }
   [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key, const std::string& unit,
                             const std::string& what) const {
@@ -194,13 +204,15 @@ class MapReader {
     return v.Scalar();
   }
   /// One of `choices`; `fallback` empty: required.
-  std::string choice(const std::string& key, const Strings& choices, const std::string& fallback = "") const {
+  std::string choice(const std::string& key, const Strings& choices,
+                     const std::string& fallback = "") const {
     if (!has(key) && !fallback.empty()) return fallback;
     const YAML::Node& v = required(key);
     const std::string given = v.IsScalar() ? v.Scalar() : "";
     if (std::find(choices.begin(), choices.end(), given) == choices.end() || given.empty())
-      fail(key, "", "expected one of " + join(choices, 100) + ", got " + describe(v) +
-                        (given.empty() ? "" : suggestion(given, choices)));
+      fail(key, "",
+           "expected one of " + join(choices, 100) + ", got " + describe(v) +
+               (given.empty() ? "" : suggestion(given, choices)));
     return given;
   }
   /// A list of numbers of one of the given lengths.
@@ -227,17 +239,20 @@ class MapReader {
     return value;
   }
   std::vector<double> to_numbers(const YAML::Node& node, const std::string& key,
-                                 const std::string& unit, const std::vector<size_t>& lengths) const {
+                                 const std::string& unit,
+                                 const std::vector<size_t>& lengths) const {
     std::string expected;
     for (size_t i = 0; i < lengths.size(); ++i)
       expected += (i ? " or " : "") + std::to_string(lengths[i]);
     if (!node.IsSequence())
-      fail_at(node, key, unit, "expected a list of " + (lengths.empty() ? "" : expected + " ") +
-                                   "numbers, got " + describe(node));
+      fail_at(node, key, unit,
+              "expected a list of " + (lengths.empty() ? "" : expected + " ") + "numbers, got " +
+                  describe(node));
     std::vector<double> out;
     for (const YAML::Node& item : node) out.push_back(to_number(item, key, unit));
     if (!lengths.empty() && std::find(lengths.begin(), lengths.end(), out.size()) == lengths.end())
-      fail_at(node, key, unit, "expected " + expected + " numbers, got " + std::to_string(out.size()));
+      fail_at(node, key, unit,
+              "expected " + expected + " numbers, got " + std::to_string(out.size()));
     return out;
   }
 
@@ -269,7 +284,8 @@ struct Place {
 /// The reader proper: one pass over the sections, in the order of scenario.h.
 class ScenarioReader {
  public:
-  ScenarioReader(const std::string& text, const std::string& source, const ScenarioOverrides& overrides)
+  ScenarioReader(const std::string& text, const std::string& source,
+                 const ScenarioOverrides& overrides)
       : text_(text), source_(source), overrides_(overrides) {}
 
   Model read() {
@@ -310,17 +326,21 @@ class ScenarioReader {
     const YAML::Node& list = top.required(section);
     if (list.IsNull()) return;
     if (!list.IsSequence())
-      top.fail(section, "", "expected a list of " + section + " (items starting with '- '), got " +
-                                describe(list));
+      top.fail(
+          section, "",
+          "expected a list of " + section + " (items starting with '- '), got " + describe(list));
     size_t i = 0;
-    for (const YAML::Node& item : list) fn(MapReader(source_, item, section + "[" + std::to_string(i++) + "]"));
+    for (const YAML::Node& item : list)
+      fn(MapReader(source_, item, section + "[" + std::to_string(i++) + "]"));
   }
 
   /// The element's name; unique within its section and not the reserved `ground`.
-  std::string element_name(const MapReader& m, std::set<std::string>& used, const std::string& kind) {
+  std::string element_name(const MapReader& m, std::set<std::string>& used,
+                           const std::string& kind) {
     const std::string name = m.text("name");
     if (name == kGround) m.fail("name", "", "'ground' is reserved for the world frame");
-    if (!used.insert(name).second) m.fail("name", "", "a " + kind + " named '" + name + "' exists already");
+    if (!used.insert(name).second)
+      m.fail("name", "", "a " + kind + " named '" + name + "' exists already");
     return name;
   }
 
@@ -334,9 +354,10 @@ class ScenarioReader {
     const std::string name = m.text(key);
     const int index = builder_.find_frame(name);
     if (index < 0)
-      m.fail(key, "", "unknown frame '" + name + "'" + suggestion(name, frame_names_) +
-                          "; frames are the bodies' own frames, 'ground' and those of `frames`: " +
-                          join(frame_names_));
+      m.fail(key, "",
+             "unknown frame '" + name + "'" + suggestion(name, frame_names_) +
+                 "; frames are the bodies' own frames, 'ground' and those of `frames`: " +
+                 join(frame_names_));
     return index;
   }
 
@@ -347,7 +368,9 @@ class ScenarioReader {
     bool is_quaternion = false;
     Eigen::Quaterniond p = Eigen::Quaterniond::Identity();
     Eigen::AngleAxisd aa = Eigen::AngleAxisd(0.0, Vec3::UnitZ());
-    Eigen::Matrix3d matrix() const { return is_quaternion ? p.toRotationMatrix() : aa.toRotationMatrix(); }
+    Eigen::Matrix3d matrix() const {
+      return is_quaternion ? p.toRotationMatrix() : aa.toRotationMatrix();
+    }
     Eigen::Quaterniond quaternion() const { return is_quaternion ? p : Eigen::Quaterniond(aa); }
   };
 
@@ -371,13 +394,13 @@ class ScenarioReader {
   }
 
   /// The unit quaternion p[offset..offset+3] = (w, x, y, z), normalised after a check of its norm.
-  Eigen::Quaterniond quaternion(const MapReader& m, const std::vector<double>& v, const YAML::Node& at,
-                                const std::string& key, size_t offset = 0) {
+  Eigen::Quaterniond quaternion(const MapReader& m, const std::vector<double>& v,
+                                const YAML::Node& at, const std::string& key, size_t offset = 0) {
     const Eigen::Quaterniond p(v[offset], v[offset + 1], v[offset + 2], v[offset + 3]);
     if (std::abs(p.norm() - 1.0) > kQuaternionNormTolerance)
       m.fail_at(at, key, "",
-                "the quaternion (w, x, y, z) must have unit norm (within " + num(kQuaternionNormTolerance) +
-                    "), got |p| = " + num(p.norm()));
+                "the quaternion (w, x, y, z) must have unit norm (within " +
+                    num(kQuaternionNormTolerance) + "), got |p| = " + num(p.norm()));
     return p.normalized();
   }
 
@@ -395,14 +418,16 @@ class ScenarioReader {
       o.t_end = m.number("t_end", "s", o.t_end);
       o.t0 = m.number("t0", "s", o.t0);
       const std::string integrator =
-          m.choice("integrator", {"moreau-jean-theta", "moreau-midpoint", "half-explicit"}, "moreau-jean-theta");
+          m.choice("integrator", {"moreau-jean-theta", "moreau-midpoint", "half-explicit"},
+                   "moreau-jean-theta");
       o.integrator = integrator == "moreau-midpoint" ? IntegratorKind::kMoreauMidpoint
                      : integrator == "half-explicit" ? IntegratorKind::kHalfExplicit
                                                      : IntegratorKind::kMoreauJeanTheta;
       o.theta = m.number("theta", "-", o.theta);
       o.gamma = m.number("gamma", "-", o.gamma);
-      o.delassus = m.choice("delassus", {"sparse", "dense"}, "sparse") == "dense" ? DelassusMethod::kDense
-                                                                                 : DelassusMethod::kSparse;
+      o.delassus = m.choice("delassus", {"sparse", "dense"}, "sparse") == "dense"
+                       ? DelassusMethod::kDense
+                       : DelassusMethod::kSparse;
       if (m.has("solver")) {
         const MapReader s = m.sub("solver");
         s.allow({"method", "alpha", "tol_La", "tol_residual", "max_iterations", "local_iterations",
@@ -440,13 +465,14 @@ class ScenarioReader {
       o.dt = *overrides_.dt;
       from_flags += " (dt = " + num(o.dt) + " s from the command line)";
     }
-    if (!(o.dt > 0.0)) source_.fail(dt_mark_, "options: dt [s]: must be > 0, got " + num(o.dt) + from_flags);
+    if (!(o.dt > 0.0))
+      source_.fail(dt_mark_, "options: dt [s]: must be > 0, got " + num(o.dt) + from_flags);
     if (o.output_interval > 0.0) {
       const double n = o.output_interval / o.dt;
       if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1.0)
         source_.fail(output_mark_, "options: output_interval [s]: " + num(o.output_interval) +
-                                       " s is not an integer multiple of the step dt = " + num(o.dt) +
-                                       " s" + from_flags);
+                                       " s is not an integer multiple of the step dt = " +
+                                       num(o.dt) + " s" + from_flags);
     }
     try {
       validate(o);
@@ -458,14 +484,11 @@ class ScenarioReader {
   void read_body(const MapReader& m) {
     const std::string name = element_name(m, body_names_, "body");
     const std::string type = m.choice("type", {"planar", "spatial"});
-    const Strings common{"name", "type", "mass", "inertia", "position", "velocity", "q0", "u0", "gravity"};
-    Strings allowed = common;
-    if (type == "planar") {
-      allowed.insert(allowed.end(), {"angle"});
-    } else {
-      allowed.insert(allowed.end(), {"orientation", "angular_velocity"});
-    }
-    m.allow(allowed, "a " + type + " body");
+    m.allow(type == "planar" ? Strings{"name", "type", "mass", "inertia", "position", "angle",
+                                       "velocity", "q0", "u0", "gravity"}
+                             : Strings{"name", "type", "mass", "inertia", "position", "orientation",
+                                       "velocity", "angular_velocity", "q0", "u0", "gravity"},
+            "a " + type + " body");
     const double mass = m.number("mass", "kg");
     auto exclusive = [&](const std::string& a, const Strings& others) {
       for (const std::string& b : others)
@@ -475,8 +498,9 @@ class ScenarioReader {
     if (type == "planar") {
       const YAML::Node& Jn = m.required("inertia", "kg m^2");
       if (!Jn.IsScalar())
-        m.fail("inertia", "kg m^2", "a planar body takes one number, the moment of inertia about z, got " +
-                                        describe(Jn));
+        m.fail(
+            "inertia", "kg m^2",
+            "a planar body takes one number, the moment of inertia about z, got " + describe(Jn));
       const double J = m.to_number(Jn, "inertia", "kg m^2");
       exclusive("q0", {"position", "angle"});
       exclusive("u0", {"velocity"});
@@ -506,7 +530,8 @@ class ScenarioReader {
           for (int c = 0; c < 3; ++c) I(r, c) = row[static_cast<size_t>(c)];
         }
       } else {
-        const auto d = m.to_numbers(In, "inertia", "kg m^2 (3 principal moments or 3 rows of 3)", {3});
+        const auto d =
+            m.to_numbers(In, "inertia", "kg m^2 (3 principal moments or 3 rows of 3)", {3});
         I.diagonal() << d[0], d[1], d[2];
       }
       exclusive("q0", {"position", "orientation"});
@@ -541,16 +566,18 @@ class ScenarioReader {
     const std::string name = element_name(m, unused, "frame");
     m.allow({"name", "body", "position", "orientation"}, "a frame");
     if (builder_.find_frame(name) >= 0)
-      m.fail("name", "", "frame '" + name + "' exists already" +
-                             (builder_.find_body(name) >= 0 ? " (the own frame of body '" + name + "')" : ""));
+      m.fail("name", "",
+             "frame '" + name + "' exists already" +
+                 (builder_.find_body(name) >= 0 ? " (the own frame of body '" + name + "')" : ""));
     const std::string body_name = m.text("body");
     int body = -1;
     if (body_name != kGround) {
       body = builder_.find_body(body_name);
       if (body < 0) {
         const Strings bodies(body_names_.begin(), body_names_.end());
-        m.fail("body", "", "unknown body '" + body_name + "'" + suggestion(body_name, bodies) +
-                               "; bodies: " + join(bodies) + ", or 'ground'");
+        m.fail("body", "",
+               "unknown body '" + body_name + "'" + suggestion(body_name, bodies) +
+                   "; bodies: " + join(bodies) + ", or 'ground'");
       }
     }
     Vec3 r = Vec3::Zero();
@@ -558,7 +585,8 @@ class ScenarioReader {
       const auto v = m.numbers("position", "m", {2, 3});
       r << v[0], v[1], v.size() == 3 ? v[2] : 0.0;
     }
-    const Eigen::Matrix3d R = m.has("orientation") ? orientation(m, "orientation").matrix() : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d R =
+        m.has("orientation") ? orientation(m, "orientation").matrix() : Eigen::Matrix3d::Identity();
     builder_.add_frame(name, body, r, R);
     add_frame_name(name, m.mark());
   }
@@ -579,7 +607,8 @@ class ScenarioReader {
   TimeFunction read_shape(const MapReader& load) {
     const MapReader m = load.sub("shape");
     TimeFunction f;
-    const std::string kind = m.choice("kind", {"constant", "step", "ramp", "sine", "pulse", "table"}, "constant");
+    const std::string kind =
+        m.choice("kind", {"constant", "step", "ramp", "sine", "pulse", "table"}, "constant");
     const Strings keys = kind == "constant" ? Strings{"kind", "a"}
                          : kind == "step"   ? Strings{"kind", "a", "t0"}
                          : kind == "ramp"   ? Strings{"kind", "a", "t0", "T"}
@@ -605,8 +634,9 @@ class ScenarioReader {
       f.table_t = m.numbers("t", "s", {});
       f.table_f = m.numbers("f", "-", {});
       if (f.table_f.size() != f.table_t.size())
-        m.fail("f", "-", "needs as many values as `t` has times (" + std::to_string(f.table_t.size()) +
-                             "), got " + std::to_string(f.table_f.size()));
+        m.fail("f", "-",
+               "needs as many values as `t` has times (" + std::to_string(f.table_t.size()) +
+                   "), got " + std::to_string(f.table_f.size()));
     }
     try {
       validate(f, m.where());
@@ -624,7 +654,8 @@ class ScenarioReader {
     l.F0 = m.vector3("force", "N", Vec3::Zero());
     if (m.has("torque")) {
       const YAML::Node& t = m.required("torque");
-      l.M0 = t.IsScalar() ? Vec3(0.0, 0.0, m.to_number(t, "torque", "N m")) : m.vector3("torque", "N m", l.M0);
+      l.M0 = t.IsScalar() ? Vec3(0.0, 0.0, m.to_number(t, "torque", "N m"))
+                          : m.vector3("torque", "N m", l.M0);
     }
     if (!m.has("force") && !m.has("torque")) m.fail_here("needs a `force` [N] or a `torque` [N m]");
     if (m.has("shape")) l.shape = read_shape(m);
@@ -643,7 +674,8 @@ class ScenarioReader {
     Joint j;
     j.name = element_name(m, joint_names_, "joint");
     m.allow({"name", "type", "frame1", "frame2", "viscous"}, "a joint");
-    const std::string type = m.choice("type", {"revolute", "prismatic", "fixed-planar", "spherical", "fixed"});
+    const std::string type =
+        m.choice("type", {"revolute", "prismatic", "fixed-planar", "spherical", "fixed"});
     j.kind = type == "revolute"       ? JointKind::kRevolutePlanar
              : type == "prismatic"    ? JointKind::kPrismaticPlanar
              : type == "fixed-planar" ? JointKind::kFixedPlanar
@@ -659,7 +691,8 @@ class ScenarioReader {
   void read_contact(const MapReader& m) {
     Contact c;
     c.name = element_name(m, contact_names_, "contact");
-    const std::string type = m.choice("type", {"sphere-plane", "circle-in-circle", "sphere-sphere"});
+    const std::string type =
+        m.choice("type", {"sphere-plane", "circle-in-circle", "sphere-sphere"});
     Strings allowed{"name", "type", "frame1", "frame2", "radius1", "friction", "mu", "e"};
     allowed.push_back(type == "sphere-plane" ? "normal" : "radius2");
     m.allow(allowed, "a " + type + " contact");
@@ -670,7 +703,8 @@ class ScenarioReader {
       c.radius1 = m.number("radius1", "m", 0.0);
       c.normal = m.vector3("normal", "-", Vec3::UnitY());
     } else {
-      c.kind = type == "circle-in-circle" ? ContactKind::kCircleInCircle : ContactKind::kSphereSphere;
+      c.kind =
+          type == "circle-in-circle" ? ContactKind::kCircleInCircle : ContactKind::kSphereSphere;
       c.radius1 = m.number("radius1", "m");
       c.radius2 = m.number("radius2", "m");
     }
@@ -679,7 +713,8 @@ class ScenarioReader {
                  : friction == "spatial" ? FrictionKind::kSpatial
                                          : FrictionKind::kNone;
     if (c.friction == FrictionKind::kNone && m.has("mu"))
-      m.fail("mu", "-", "has no effect with friction: none; set friction: planar or spatial, or remove mu");
+      m.fail("mu", "-",
+             "has no effect with friction: none; set friction: planar or spatial, or remove mu");
     if (c.friction != FrictionKind::kNone) c.mu = m.number("mu", "-");
     c.e = m.number("e", "-", 0.0);
     builder_.add_contact(c);
@@ -690,7 +725,8 @@ class ScenarioReader {
   YAML::Mark place_of(const std::string& message) const {
     const Place* best = nullptr;
     for (const Place& p : places_)
-      if (message.find(p.pattern) != std::string::npos && (!best || p.pattern.size() > best->pattern.size()))
+      if (message.find(p.pattern) != std::string::npos &&
+          (!best || p.pattern.size() > best->pattern.size()))
         best = &p;
     return best ? best->mark : YAML::Mark::null_mark();
   }
@@ -707,7 +743,8 @@ class ScenarioReader {
 
 }  // namespace
 
-Model parse_scenario(const std::string& text, const std::string& source, const ScenarioOverrides& overrides) {
+Model parse_scenario(const std::string& text, const std::string& source,
+                     const ScenarioOverrides& overrides) {
   return ScenarioReader(text, source, overrides).read();
 }
 

@@ -9,8 +9,8 @@
 //   2. bodies, each with its own frame of the same name at its centre of mass
 //   3. the frame `ground` (world origin, world orientation), always present
 //   4. frames, springs, loads, joints, contacts, in file order
-// Every error is one line, "<file>:<line>:<column>: <section>[<i>] '<name>': <key> [<unit>]: <what>",
-// with the position (1-based) of the offending key or value as yaml-cpp marks it.
+// Every error is one line, "<file>:<line>:<column>: <section>[<i>] '<name>': <key> [<unit>]:
+// <what>", with the position (1-based) of the offending key or value as yaml-cpp marks it.
 #pragma once
 
 #include <optional>

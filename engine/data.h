@@ -75,6 +75,16 @@ struct StepStats {
   bool retried = false;
 };
 
+/// Worst figures since the last output row (the solver series reports them per row, so no step's
+/// trouble is hidden between rows).
+struct IntervalStats {
+  int steps = 0;
+  int max_iterations = 0;
+  double max_residual = 0.0;
+  int nonconverged = 0;
+  double max_penetration = 0.0;
+};
+
 /// Totals over a run.
 struct RunStats {
   long steps = 0;
@@ -119,6 +129,7 @@ struct Data {
   Eigen::MatrixXd W_dense, V_dense;
 
   StepStats step_stats;
+  IntervalStats interval_stats;
   RunStats run_stats;
 };
 

@@ -84,11 +84,13 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
   energy_series_ = writer_.add_series("observers/energy", "mechanical energy",
                                       {"time", "kinetic [J]", "potential [J]", "total [J]"});
   solver_series_ = writer_.add_series(
-      "solver", "contact solver statistics of the last step before each row",
+      "solver", "contact solver statistics: the last step before each row, and the worst since the previous row",
       {"time", "iterations [-]", "residual [-]", "change of La [N s]",
        "status [0 converged, 1 max iterations, 2 diverged]", "active contacts [-]",
        "max penetration [m]", "max joint violation [m or rad]", "correction iterations [-]",
-       "retried [-]"});
+       "retried [-]", "steps since last row [-]", "max iterations since last row [-]",
+       "max residual since last row [-]", "non-converged steps since last row [-]",
+       "max penetration since last row [m]"});
   row_.assign(std::max<size_t>(width, 16), 0.0);
   writer_.start_swmr();
 }
@@ -130,12 +132,16 @@ void Output::write(const Model& model, Data& data) {
   r[3] = T + V;
   writer_.append(energy_series_, r, 4);
   const StepStats& s = data.step_stats;
-  const double stats[10] = {data.t, static_cast<double>(s.solve.iterations), s.solve.residual,
+  const IntervalStats& is = data.interval_stats;
+  const double stats[15] = {data.t, static_cast<double>(s.solve.iterations), s.solve.residual,
                             s.solve.change, static_cast<double>(s.solve.status),
                             static_cast<double>(s.active_contacts), s.max_penetration,
                             s.max_joint_violation, static_cast<double>(s.correction.iterations),
-                            s.retried ? 1.0 : 0.0};
-  writer_.append(solver_series_, stats, 10);
+                            s.retried ? 1.0 : 0.0, static_cast<double>(is.steps),
+                            static_cast<double>(is.max_iterations), is.max_residual,
+                            static_cast<double>(is.nonconverged), is.max_penetration};
+  writer_.append(solver_series_, stats, 15);
+  data.interval_stats = IntervalStats();
 }
 
 }  // namespace rubsim

@@ -2,6 +2,8 @@
 // decides where the laws are evaluated (S1) and how positions move (S8). Read this file first.
 #include "engine/step.h"
 
+#include <algorithm>
+
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -27,6 +29,12 @@ void step(const Model& model, Data& data) {
   // (S9) position-level correction of closed contacts and joints (also refreshes the frames)
   correct_positions(model, data);
   ++data.run_stats.steps;
+  IntervalStats& is = data.interval_stats;
+  ++is.steps;
+  is.max_iterations = std::max(is.max_iterations, data.step_stats.solve.iterations);
+  is.max_residual = std::max(is.max_residual, data.step_stats.solve.residual);
+  is.nonconverged += data.step_stats.solve.status == SolveStatus::kConverged ? 0 : 1;
+  is.max_penetration = std::max(is.max_penetration, data.step_stats.max_penetration);
 }
 
 }  // namespace rubsim

@@ -1,10 +1,20 @@
 # rubsim_rotor: finite-element shaft (beam element kernel, shaft/disk/bearing assembly), modal
-# analysis, Campbell diagram, modal reduction, the two test-rig rotors of [T]. Plain sparse
-# matrices out; knows nothing of the engine's Model or Data.
+# analysis, Campbell diagram, modal and Craig-Bampton reduction, the two test-rig rotors of [T].
+# Plain sparse matrices out; knows nothing of the engine's Model or Data.
 add_library(rubsim_rotor
   beam_element.cpp
   shaft.cpp
   modal.cpp
+  linear_rotor.cpp
   rigs.cpp
 )
 target_link_libraries(rubsim_rotor PUBLIC Eigen3::Eigen PRIVATE rubsim_flags)
+
+# rubsim_rotor_element: the rotor as an engine element (spinning linear body, node frames,
+# spin-locked unbalance and loads) and the rig scenarios with the auxiliary-bearing ring.
+add_library(rubsim_rotor_element
+  rotor_element.cpp
+  rig_models.cpp
+)
+target_link_libraries(rubsim_rotor_element PUBLIC rubsim_rotor rubsim_engine rubsim_contacts
+                      rubsim_elements PRIVATE rubsim_flags)

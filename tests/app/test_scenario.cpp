@@ -42,7 +42,8 @@ std::string slurp(const std::string& path) {
 
 /// A fresh file path in the test's output folder.
 std::string output_file(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(RUBSIM_TEST_OUTPUT_DIR) / "app_test_output";
+  const std::filesystem::path dir =
+      std::filesystem::path(RUBSIM_TEST_OUTPUT_DIR) / "app_test_output";
   std::filesystem::create_directories(dir);
   const std::filesystem::path p = dir / name;
   std::filesystem::remove(p);
@@ -57,8 +58,8 @@ void write_file(const std::string& path, const std::string& text) {
 /// Runs the rubsim executable with `args`; returns its exit status, stderr in `err`.
 int rubsim_exit(const std::string& args, std::string* err = nullptr, std::string* out = nullptr) {
   const std::string err_file = output_file("stderr.txt"), out_file = output_file("stdout.txt");
-  const std::string cmd = std::string("\"") + RUBSIM_EXE + "\" " + args + " > \"" + out_file + "\" 2> \"" +
-                          err_file + "\"";
+  const std::string cmd = std::string("\"") + RUBSIM_EXE + "\" " + args + " > \"" + out_file +
+                          "\" 2> \"" + err_file + "\"";
   const int status = std::system(cmd.c_str());
   if (err) *err = slurp(err_file);
   if (out) *out = slurp(out_file);
@@ -99,8 +100,10 @@ void require_same_model(const Model& yaml, const Model& cpp, int steps) {
     const int i = yaml.find_frame(f.name);
     REQUIRE(i >= 0);
     const Frame& g = yaml.frames[static_cast<size_t>(i)];
-    const std::string body_cpp = f.body < 0 ? "ground" : cpp.bodies[static_cast<size_t>(f.body)].name;
-    const std::string body_yaml = g.body < 0 ? "ground" : yaml.bodies[static_cast<size_t>(g.body)].name;
+    const std::string body_cpp =
+        f.body < 0 ? "ground" : cpp.bodies[static_cast<size_t>(f.body)].name;
+    const std::string body_yaml =
+        g.body < 0 ? "ground" : yaml.bodies[static_cast<size_t>(g.body)].name;
     CHECK(body_yaml == body_cpp);
     CHECK(g.r == f.r);
     CHECK(g.R == f.R);
@@ -120,8 +123,10 @@ void require_same_model(const Model& yaml, const Model& cpp, int steps) {
     CHECK(a.radius1 == b.radius1);
     CHECK(a.radius2 == b.radius2);
     CHECK(a.normal == b.normal);
-    CHECK(yaml.frames[static_cast<size_t>(a.frame1)].name == cpp.frames[static_cast<size_t>(b.frame1)].name);
-    CHECK(yaml.frames[static_cast<size_t>(a.frame2)].name == cpp.frames[static_cast<size_t>(b.frame2)].name);
+    CHECK(yaml.frames[static_cast<size_t>(a.frame1)].name ==
+          cpp.frames[static_cast<size_t>(b.frame1)].name);
+    CHECK(yaml.frames[static_cast<size_t>(a.frame2)].name ==
+          cpp.frames[static_cast<size_t>(b.frame2)].name);
   }
   for (size_t i = 0; i < cpp.joints.size(); ++i) {
     CHECK(yaml.joints[i].kind == cpp.joints[i].kind);
@@ -148,7 +153,7 @@ void require_same_model(const Model& yaml, const Model& cpp, int steps) {
 
 // A model with every kind of element the reader knows (planar and spatial bodies, frames on
 // ground and on bodies, a spring, loads of several shapes, a rotating load, a revolute joint,
-// planar and spatial friction contacts, a circle-in-circle contact).
+// planar and spatial friction contacts, circle-in-circle and sphere-sphere contacts).
 const char* const kEveryElement = R"(
 options:
   dt: 1.0e-3
@@ -194,6 +199,7 @@ contacts:
      normal: [0.05, 1.0, 0.0], friction: spatial, mu: 0.4, e: 0.3}
   - {name: disk-ring, type: circle-in-circle, frame1: disk, frame2: ring, radius1: 0.04,
      radius2: 0.05, friction: planar, mu: 0.2}
+  - {name: ball-arm, type: sphere-sphere, frame1: ball, frame2: arm, radius1: 0.1, radius2: 0.2, e: 0.9}
 )";
 
 Model every_element_in_cpp() {
@@ -298,6 +304,15 @@ Model every_element_in_cpp() {
   c3.friction = FrictionKind::kPlanar;
   c3.mu = 0.2;
   b.add_contact(c3);
+  Contact c4;
+  c4.name = "ball-arm";
+  c4.kind = ContactKind::kSphereSphere;
+  c4.frame1 = b.find_frame("ball");
+  c4.frame2 = b.find_frame("arm");
+  c4.radius1 = 0.1;
+  c4.radius2 = 0.2;
+  c4.e = 0.9;
+  b.add_contact(c4);
   return b.build();
 }
 
@@ -330,7 +345,8 @@ std::string ball_with(const std::string& from, const std::string& to) {
 
 }  // namespace
 
-TEST_CASE("scenario: a YAML slider-crank is the C++ slider-crank, step for step", "[app][scenario]") {
+TEST_CASE("scenario: a YAML slider-crank is the C++ slider-crank, step for step",
+          "[app][scenario]") {
   Options o;
   o.dt = 1e-4;
   o.t_end = 1.0;
@@ -383,50 +399,79 @@ TEST_CASE("scenario: defaults are the engine's, ground is the world frame", "[ap
   CHECK(default_output_path("examples/bouncing_ball.yaml") == "bouncing_ball.h5");
 }
 
-TEST_CASE("scenario: bad input gives one line with the place and the quantity", "[app][scenario][errors]") {
+TEST_CASE("scenario: the complete example of docs/scenario-format.md reads",
+          "[app][scenario][docs]") {
+  const std::string doc = slurp(std::string(RUBSIM_SOURCE_DIR) + "/docs/scenario-format.md");
+  const std::string start = "## A complete example\n\n```yaml\n";
+  const size_t begin = doc.find(start);
+  REQUIRE(begin != std::string::npos);
+  const size_t end = doc.find("```", begin + start.size());
+  REQUIRE(end != std::string::npos);
+  const Model m = parse_scenario(doc.substr(begin + start.size(), end - begin - start.size()),
+                                 "scenario-format.md");
+  CHECK(m.bodies.size() == 1);
+  CHECK(m.springs.size() == 1);
+  CHECK(m.loads.size() == 1);
+  CHECK(m.joints.size() == 1);
+  CHECK(m.contacts.size() == 1);
+}
+
+TEST_CASE("scenario: bad input gives one line with the place and the quantity",
+          "[app][scenario][errors]") {
   // kBall lines: 5 "  - name: ball", 7 "    mass: 1.0", 9 "    position", 14 "    frame2: ground".
   SECTION("misspelt key") {
     REQUIRE_THROWS_WITH(parse(ball_with("    mass: 1.0", "    mas: 1.0")),
                         StartsWith("bad.yaml:7:5: bodies[0] 'ball': unknown key 'mas'") &&
-                            Contains("did you mean 'mass'?") && Contains("allowed keys: name, type, mass"));
+                            Contains("did you mean 'mass'?") &&
+                            Contains("allowed keys: name, type, mass"));
   }
   SECTION("missing required key") {
-    REQUIRE_THROWS_WITH(parse(ball_with("    mass: 1.0\n", "")),
-                        StartsWith("bad.yaml:5:5: bodies[0] 'ball': missing required key 'mass [kg]'"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    mass: 1.0\n", "")),
+        StartsWith("bad.yaml:5:5: bodies[0] 'ball': missing required key 'mass [kg]'"));
   }
   SECTION("wrong type") {
-    REQUIRE_THROWS_WITH(parse(ball_with("    mass: 1.0", "    mass: heavy")),
-                        StartsWith("bad.yaml:7:11: bodies[0] 'ball': mass [kg]: expected a number, got 'heavy'"));
-    REQUIRE_THROWS_WITH(parse(ball_with("[0.0, 1.1]", "[1.1]")),
-                        StartsWith("bad.yaml:9:15: bodies[0] 'ball': position [m]: expected 2 numbers, got 1"));
-    REQUIRE_THROWS_WITH(parse(ball_with("[0.0, 1.1]", "[0.0, up]")),
-                        StartsWith("bad.yaml:9:21: bodies[0] 'ball': position [m]: expected a number, got 'up'"));
-    REQUIRE_THROWS_WITH(parse(ball_with("  t_end: 0.1", "  t_end: [0.1]")),
-                        StartsWith("bad.yaml:3:10: options: t_end [s]: expected a number, got a list"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    mass: 1.0", "    mass: heavy")),
+        StartsWith("bad.yaml:7:11: bodies[0] 'ball': mass [kg]: expected a number, got 'heavy'"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("[0.0, 1.1]", "[1.1]")),
+        StartsWith("bad.yaml:9:15: bodies[0] 'ball': position [m]: expected 2 numbers, got 1"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("[0.0, 1.1]", "[0.0, up]")),
+        StartsWith("bad.yaml:9:21: bodies[0] 'ball': position [m]: expected a number, got 'up'"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("  t_end: 0.1", "  t_end: [0.1]")),
+        StartsWith("bad.yaml:3:10: options: t_end [s]: expected a number, got a list"));
   }
   SECTION("unknown frame") {
-    REQUIRE_THROWS_WITH(parse(ball_with("frame2: ground", "frame2: grund")),
-                        StartsWith("bad.yaml:14:13: contacts[0] 'floor': frame2: unknown frame 'grund'") &&
-                            Contains("did you mean 'ground'?") && Contains("ball, ground"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("frame2: ground", "frame2: grund")),
+        StartsWith("bad.yaml:14:13: contacts[0] 'floor': frame2: unknown frame 'grund'") &&
+            Contains("did you mean 'ground'?") && Contains("ball, ground"));
   }
   SECTION("unknown choice") {
-    REQUIRE_THROWS_WITH(parse(ball_with("type: sphere-plane", "type: sphere-plain")),
-                        StartsWith("bad.yaml:12:11: contacts[0] 'floor': type: expected one of sphere-plane, "
-                                   "circle-in-circle, sphere-sphere, got 'sphere-plain'") &&
-                            Contains("did you mean 'sphere-plane'?"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("type: sphere-plane", "type: sphere-plain")),
+        StartsWith("bad.yaml:12:11: contacts[0] 'floor': type: expected one of sphere-plane, "
+                   "circle-in-circle, sphere-sphere, got 'sphere-plain'") &&
+            Contains("did you mean 'sphere-plane'?"));
   }
   SECTION("negative mass: the builder's message, placed at the element") {
-    REQUIRE_THROWS_WITH(parse(ball_with("    mass: 1.0", "    mass: -1.0")),
-                        StartsWith("bad.yaml:5:5: planar body 'ball': mass must be > 0 kg, got -1 kg"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    mass: 1.0", "    mass: -1.0")),
+        StartsWith("bad.yaml:5:5: planar body 'ball': mass must be > 0 kg, got -1 kg"));
   }
   SECTION("a step that does not divide the output interval") {
-    REQUIRE_THROWS_WITH(parse(ball_with("  dt: 1.0e-4", "  dt: 3.0e-4")),
-                        StartsWith("bad.yaml:2:3: options: output_interval [s]: 0.001 s is not an integer "
-                                   "multiple of the step dt = 0.0003 s"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("  dt: 1.0e-4", "  dt: 3.0e-4")),
+        StartsWith("bad.yaml:2:3: options: output_interval [s]: 0.001 s is not an integer "
+                   "multiple of the step dt = 0.0003 s"));
     REQUIRE_THROWS_WITH(parse(ball_with("  dt: 1.0e-4", "  dt: 1.0e-4\n  output_interval: 2.5e-4")),
                         StartsWith("bad.yaml:3:3: options: output_interval [s]: 0.00025 s"));
-    REQUIRE_THROWS_WITH(parse_scenario(kBall, "bad.yaml", ScenarioOverrides{std::nullopt, 3e-4}),
-                        Contains("not an integer multiple") && Contains("dt = 0.0003 s from the command line"));
+    REQUIRE_THROWS_WITH(
+        parse_scenario(kBall, "bad.yaml", ScenarioOverrides{std::nullopt, 3e-4}),
+        Contains("not an integer multiple") && Contains("dt = 0.0003 s from the command line"));
   }
   SECTION("options the engine refuses, placed at the options section") {
     REQUIRE_THROWS_WITH(parse(ball_with("  t_end: 0.1", "  t_end: 0.1\n  theta: 0.3")),
@@ -441,38 +486,56 @@ TEST_CASE("scenario: bad input gives one line with the place and the quantity", 
                         StartsWith("bad.yaml:") && Contains("YAML syntax error"));
   }
   SECTION("repeated key, repeated name, unknown section, reserved name") {
-    REQUIRE_THROWS_WITH(parse(ball_with("    mass: 1.0", "    mass: 1.0\n    mass: 2.0")),
-                        StartsWith("bad.yaml:8:5: bodies[0] 'ball': key 'mass' given twice (first at bad.yaml:7:5)"));
-    REQUIRE_THROWS_WITH(parse(std::string(kBall) + "  - {name: floor, type: sphere-plane, frame1: ball, frame2: ground}\n"),
-                        StartsWith("bad.yaml:16:12: contacts[1] 'floor': name: a contact named 'floor' exists already"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    mass: 1.0", "    mass: 1.0\n    mass: 2.0")),
+        StartsWith(
+            "bad.yaml:8:5: bodies[0] 'ball': key 'mass' given twice (first at bad.yaml:7:5)"));
+    REQUIRE_THROWS_WITH(
+        parse(std::string(kBall) +
+              "  - {name: floor, type: sphere-plane, frame1: ball, frame2: ground}\n"),
+        StartsWith(
+            "bad.yaml:16:12: contacts[1] 'floor': name: a contact named 'floor' exists already"));
     REQUIRE_THROWS_WITH(parse(ball_with("contacts:", "contact:")),
                         StartsWith("bad.yaml:10:1: scenario: unknown key 'contact'") &&
                             Contains("did you mean 'contacts'?"));
-    REQUIRE_THROWS_WITH(parse(ball_with("  - name: ball", "  - name: ground")),
-                        StartsWith("bad.yaml:5:11: bodies[0] 'ground': name: 'ground' is reserved"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("  - name: ball", "  - name: ground")),
+        StartsWith("bad.yaml:5:11: bodies[0] 'ground': name: 'ground' is reserved"));
   }
   SECTION("element rules of the reader") {
-    REQUIRE_THROWS_WITH(parse(ball_with("    radius1: 0.1", "    radius1: 0.1\n    mu: 0.3")),
-                        StartsWith("bad.yaml:16:9: contacts[0] 'floor': mu [-]: has no effect with friction: none"));
-    REQUIRE_THROWS_WITH(parse(ball_with("    radius1: 0.1", "    radius1: 0.1\n    friction: planar")),
-                        StartsWith("bad.yaml:11:5: contacts[0] 'floor': missing required key 'mu [-]'"));
-    REQUIRE_THROWS_WITH(parse(ball_with("    radius1: 0.1", "    radius2: 0.1")),
-                        StartsWith("bad.yaml:15:5: contacts[0] 'floor': unknown key 'radius2' for a "
-                                   "sphere-plane contact"));
-    REQUIRE_THROWS_WITH(parse(ball_with("    inertia: 0.004", "    inertia: [1, 2, 3]")),
-                        StartsWith("bad.yaml:8:14: bodies[0] 'ball': inertia [kg m^2]: a planar body takes one number"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    radius1: 0.1", "    radius1: 0.1\n    mu: 0.3")),
+        StartsWith(
+            "bad.yaml:16:9: contacts[0] 'floor': mu [-]: has no effect with friction: none"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    radius1: 0.1", "    radius1: 0.1\n    friction: planar")),
+        StartsWith("bad.yaml:11:5: contacts[0] 'floor': missing required key 'mu [-]'"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    radius1: 0.1", "    radius2: 0.1")),
+        StartsWith("bad.yaml:15:5: contacts[0] 'floor': unknown key 'radius2' for a "
+                   "sphere-plane contact"));
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("    inertia: 0.004", "    inertia: [1, 2, 3]")),
+        StartsWith(
+            "bad.yaml:8:14: bodies[0] 'ball': inertia [kg m^2]: a planar body takes one number"));
     REQUIRE_THROWS_WITH(parse(std::string(kBall) + "frames:\n  - {name: f, body: bal}\n"),
                         StartsWith("bad.yaml:17:21: frames[0] 'f': body: unknown body 'bal'") &&
                             Contains("did you mean 'ball'?"));
-    REQUIRE_THROWS_WITH(parse(std::string(kBall) + "frames:\n  - {name: f, body: ground, orientation: [1, 0, 0, 1]}\n"),
-                        StartsWith("bad.yaml:17:42: frames[0] 'f': orientation: the quaternion (w, x, y, z) must "
-                                   "have unit norm"));
-    REQUIRE_THROWS_WITH(parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
-                                                   "     shape: {kind: pulse, t0: 0.1, T: -0.5}}\n"),
-                        StartsWith("bad.yaml:18:13: loads[0] 'p': shape: time function 'pulse': duration T must be >= 0 s"));
-    REQUIRE_THROWS_WITH(parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
-                                                   "     shape: {kind: pulse, frequency: 3}}\n"),
-                        StartsWith("bad.yaml:18:27: loads[0] 'p': shape: unknown key 'frequency' for a pulse time function"));
+    REQUIRE_THROWS_WITH(
+        parse(std::string(kBall) +
+              "frames:\n  - {name: f, body: ground, orientation: [1, 0, 0, 1]}\n"),
+        StartsWith("bad.yaml:17:42: frames[0] 'f': orientation: the quaternion (w, x, y, z) must "
+                   "have unit norm"));
+    REQUIRE_THROWS_WITH(
+        parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
+                                   "     shape: {kind: pulse, t0: 0.1, T: -0.5}}\n"),
+        StartsWith("bad.yaml:18:13: loads[0] 'p': shape: time function 'pulse': duration T must be "
+                   ">= 0 s"));
+    REQUIRE_THROWS_WITH(
+        parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
+                                   "     shape: {kind: pulse, frequency: 3}}\n"),
+        StartsWith("bad.yaml:18:27: loads[0] 'p': shape: unknown key 'frequency' for a pulse time "
+                   "function"));
     REQUIRE_THROWS_WITH(parse("bodies: []\n"), Contains("model: no bodies"));
   }
   SECTION("every message is one line") {
@@ -489,7 +552,8 @@ TEST_CASE("scenario: bad input gives one line with the place and the quantity", 
   }
 }
 
-TEST_CASE("scenario: the bouncing-ball example reaches its first apex e^2 h0", "[app][scenario][physics]") {
+TEST_CASE("scenario: the bouncing-ball example reaches its first apex e^2 h0",
+          "[app][scenario][physics]") {
   const std::string path = kExamples + "bouncing_ball.yaml";
   ScenarioOverrides over;
   over.t_end = 1.0;  // the first apex is at 0.81 s
@@ -522,17 +586,20 @@ TEST_CASE("rubsim run: exit codes, output file and the stored scenario", "[app][
     write_file(bad, ball_with("    mass: 1.0", "    mas: 1.0"));
     std::string err;
     CHECK(rubsim_exit("run \"" + bad + "\" -o \"" + output_file("bad.h5") + "\"", &err) == 1);
-    CHECK_THAT(err, StartsWith("rubsim: error: " + bad + ":7:5: bodies[0] 'ball': unknown key 'mas'"));
+    CHECK_THAT(err,
+               StartsWith("rubsim: error: " + bad + ":7:5: bodies[0] 'ball': unknown key 'mas'"));
     CHECK(std::count(err.begin(), err.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(output_file("bad.h5")));
   }
   SECTION("a missing file, a bad flag, a bad override exit with 1") {
     std::string err;
     CHECK(rubsim_exit("run /nonexistent/scenario.yaml", &err) == 1);
-    CHECK_THAT(err, Contains("rubsim: error: cannot open scenario file '/nonexistent/scenario.yaml'"));
+    CHECK_THAT(err,
+               Contains("rubsim: error: cannot open scenario file '/nonexistent/scenario.yaml'"));
     CHECK(rubsim_exit("run \"" + kExamples + "bouncing_ball.yaml\" --dt fast", &err) == 1);
     CHECK_THAT(err, StartsWith("rubsim: error: "));
-    CHECK(rubsim_exit("run \"" + kExamples + "bouncing_ball.yaml\" --dt 3e-4 -o \"" + output_file("o.h5") + "\"",
+    CHECK(rubsim_exit("run \"" + kExamples + "bouncing_ball.yaml\" --dt 3e-4 -o \"" +
+                          output_file("o.h5") + "\"",
                       &err) == 1);
     CHECK_THAT(err, Contains("not an integer multiple") && Contains("from the command line"));
     CHECK(rubsim_exit("", &err) == 1);
@@ -542,19 +609,23 @@ TEST_CASE("rubsim run: exit codes, output file and the stored scenario", "[app][
     const std::string h5 = output_file("ball_cli.h5");
     std::string err, out;
     CHECK(rubsim_exit("run \"" + scenario + "\" -o \"" + h5 + "\" --t-end 0.05", &err, &out) == 0);
-    CHECK_THAT(out, Contains("steps:                 500 (to t = 0.05 s)") && Contains("output:                " + h5));
+    CHECK_THAT(out, Contains("steps:                 500 (to t = 0.05 s)") &&
+                        Contains("output:                " + h5));
     REQUIRE(std::filesystem::exists(h5));
     CHECK(read_string_attribute(h5, "", "rubsim model") == slurp(scenario));
     const Eigen::MatrixXd ball = read_series(h5, "objects/ball");
     CHECK(ball(ball.rows() - 1, 0) == Approx(0.05));
   }
-  SECTION("--quiet prints nothing; the default output is <scenario name>.h5 in the current folder") {
-    const std::filesystem::path dir = std::filesystem::path(output_file("quiet.txt")).parent_path() / "cwd";
+  SECTION(
+      "--quiet prints nothing; the default output is <scenario name>.h5 in the current folder") {
+    const std::filesystem::path dir =
+        std::filesystem::path(output_file("quiet.txt")).parent_path() / "cwd";
     std::filesystem::create_directories(dir);
     std::filesystem::remove(dir / "bouncing_ball.h5");
     const std::string out_file = output_file("quiet.txt");
-    const std::string cmd = "cd \"" + dir.string() + "\" && \"" + RUBSIM_EXE + "\" run --quiet --t-end 0.01 \"" +
-                            kExamples + "bouncing_ball.yaml\" > \"" + out_file + "\" 2>&1";
+    const std::string cmd = "cd \"" + dir.string() + "\" && \"" + RUBSIM_EXE +
+                            "\" run --quiet --t-end 0.01 \"" + kExamples +
+                            "bouncing_ball.yaml\" > \"" + out_file + "\" 2>&1";
     CHECK(std::system(cmd.c_str()) == 0);
     CHECK(slurp(out_file).empty());
     CHECK(std::filesystem::exists(dir / "bouncing_ball.h5"));
@@ -562,11 +633,13 @@ TEST_CASE("rubsim run: exit codes, output file and the stored scenario", "[app][
   SECTION("a solver failure under policy stop exits with 2") {
     std::string text = slurp(kExamples + "slider_crank.yaml");
     text.replace(text.find("options:\n"), 9,
-                 "options:\n  policy: stop\n  solver: {max_iterations: 1, tol_La: 1.0e-14, tol_residual: 1.0e-14}\n");
+                 "options:\n  policy: stop\n  solver: {max_iterations: 1, tol_La: 1.0e-14, "
+                 "tol_residual: 1.0e-14}\n");
     const std::string file = output_file("failing.yaml");
     write_file(file, text);
     std::string err;
-    CHECK(rubsim_exit("run --quiet \"" + file + "\" -o \"" + output_file("failing.h5") + "\"", &err) == 2);
+    CHECK(rubsim_exit("run --quiet \"" + file + "\" -o \"" + output_file("failing.h5") + "\"",
+                      &err) == 2);
     CHECK_THAT(err, StartsWith("rubsim: error: "));
   }
   SECTION("--version") {
