@@ -68,19 +68,20 @@ int run_command(const RunArgs& args) {
   const rubsim::Model model = rubsim::read_scenario(args.scenario, overrides);
   const std::string output =
       args.output.empty() ? rubsim::default_output_path(args.scenario) : args.output;
-  {
+  const bool writes = model.output_every > 0;
+  if (writes) {
     // Refuse an unwritable output path as bad input, before the run (HDF5 truncates it anyway).
     std::ofstream probe(output, std::ios::app | std::ios::binary);
     if (!probe) throw InputError("cannot write the output file '" + output + "'");
   }
   rubsim::Data data = rubsim::make_data(model);
   rubsim::RunOptions run;
-  run.output_path = output;
+  run.output_path = writes ? output : "";
   run.progress = !args.quiet;
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
   if (!args.quiet) {
     std::cout << rubsim::format_summary(summary) << "output:                "
-              << (model.output_every > 0 ? output : "none (output_interval: 0)") << "\n";
+              << (writes ? output : "none (output_interval: 0)") << "\n";
   }
   return kExitOk;
 }

@@ -9,6 +9,7 @@ add_library(rubsim_contact_kernels
 )
 target_link_libraries(rubsim_contact_kernels PUBLIC Eigen3::Eigen rubsim_hdf5 PRIVATE rubsim_flags)
 
-# rubsim_contacts: contact elements pairing two contours (on top of the engine).
-add_library(rubsim_contacts contact_elements.cpp)
+# rubsim_contacts: contact elements pairing two contours and the regularised (Hunt-Crossley)
+# contact force element (on top of the engine).
+add_library(rubsim_contacts contact_elements.cpp regularised.cpp)
 target_link_libraries(rubsim_contacts PUBLIC rubsim_engine PRIVATE rubsim_flags)

@@ -106,7 +106,7 @@ void validate(const ContactProblem& problem) {
       if (!std::isfinite(it.value())) {
         throw std::invalid_argument("ContactProblem: G(" + std::to_string(j) + ", " +
                                     std::to_string(it.index()) + ") is not finite (" +
-                                    std::to_string(it.value()) + " s/kg)");
+                                    std::to_string(it.value()) + " 1/kg)");
       }
     }
   }

@@ -46,7 +46,7 @@ struct ContactBlock {
 
 /// Sparse friction-contact problem {G, b, mu, blocks}: find La with (P1)-(P4).
 struct ContactProblem {
-  Eigen::SparseMatrix<double, Eigen::RowMajor> G;  ///< m x m Delassus matrix [s/kg]
+  Eigen::SparseMatrix<double, Eigen::RowMajor> G;  ///< m x m Delassus matrix [1/kg] (translational rows)
   Eigen::VectorXd b;                               ///< m free relative velocities [m/s]
   std::vector<ContactBlock> blocks;                ///< contiguous, covering rows 0..m-1
   int rows() const { return static_cast<int>(b.size()); }

@@ -91,9 +91,9 @@ struct SolveStats {
 struct ProxWorkspace {
   Eigen::VectorXd y;       ///< m: G La + b (Jacobi sweep, residuals) [m/s]
   Eigen::VectorXd La_old;  ///< m: iterate before the current sweep [N s]
-  Eigen::VectorXd r;       ///< m: prox parameter per row [kg/s]
-  Eigen::VectorXd diag;    ///< m: G_jj [s/kg]
-  /// m x 6: row j holds G(j, offset + c), c < size, of the block containing j [s/kg]
+  Eigen::VectorXd r;       ///< m: prox parameter per row [kg]
+  Eigen::VectorXd diag;    ///< m: G_jj [1/kg]
+  /// m x 6: row j holds G(j, offset + c), c < size, of the block containing j [1/kg]
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> G_ii;
   /// Sizes every array for m rows; the only function here that allocates.
   void resize(int m);

@@ -1,9 +1,10 @@
 // (S6) solve the Delassus system for La with the prox solver and the non-convergence policy;
 // (S9) position-level correction of closed contacts and joints.
 //
-//   (S9) at q_{k+1}:  find mu with  g_end + G mu = y,  y_B = 0 (joints),
-//                     y_N >= 0, mu_N >= 0, y_N mu_N = 0 (contacts active in this step)
-//        q <- q + T(q) Mhat^-1 W mu        (one projection step with this step's G and W)
+//   (S9) at q_{k+1}:  find P with  g_end + G P = y,  y_B = 0 (joints),
+//                     y_N >= 0, P_N >= 0, y_N P_N = 0 (contacts active in this step)
+//        q <- q + T(q) Mhat^-1 W P         (one projection step with this step's G and W)
+//        P: the position multipliers [kg m], La_position in Data
 #include <Eigen/Geometry>
 #include <sstream>
 #include <utility>
@@ -43,7 +44,7 @@ void displace(const Model& model, Data& data, const Eigen::VectorXd& du) {
 }  // namespace
 
 void solve_contacts(const Model& model, Data& data) {
-  if (model.m == 0) return;
+  if (model.n_rows == 0) return;
   const Options& o = model.options;
   StepStats& st = data.step_stats;
   st.retried = false;
@@ -83,7 +84,7 @@ void correct_positions(const Model& model, Data& data) {
     if (data.active[c]) penetration = std::max(penetration, -data.g_end(model.contact_row[c]));
   st.correction = SolveStats();
   const bool needed = violation > 0.0 || penetration > 0.0;
-  if (model.options.position_correction && model.m > 0 && needed) {
+  if (model.options.position_correction && model.n_rows > 0 && needed) {
     // Swap in the position problem: same G, b = g_end, normal rows only (S9).
     const size_t nj = model.joints.size();
     size_t slot = nj;
@@ -98,17 +99,18 @@ void correct_positions(const Model& model, Data& data) {
     st.correction = solve_prox(data.problem, model.options.prox, data.La_position, data.prox);
     std::swap(data.problem.blocks, data.blocks_position);
     std::swap(data.problem.b, data.b_position);
-    // du = Mhat^-1 W mu
-    Eigen::VectorXd& Wmu = data.scratch_nu;
-    Wmu.setZero();
-    for (int r = 0; r < model.m; ++r) {
-      const double mu = data.La_position(r);
-      if (mu == 0.0) continue;
+    if (st.correction.status != SolveStatus::kConverged) ++data.run_stats.nonconverged_corrections;
+    // du = Mhat^-1 W P
+    Eigen::VectorXd& WP = data.scratch_nu;
+    WP.setZero();
+    for (int r = 0; r < model.n_rows; ++r) {
+      const double P = data.La_position(r);
+      if (P == 0.0) continue;
       const ConstraintRow& row = data.rows[static_cast<size_t>(r)];
-      for (int k = 0; k < row.ndof; ++k) Wmu(row.dof[k]) += row.W[k] * mu;
+      for (int k = 0; k < row.ndof; ++k) WP(row.dof[k]) += row.W[k] * P;
     }
-    solve_mhat(model, data, Wmu, Wmu);
-    displace(model, data, Wmu);
+    solve_mhat(model, data, WP, WP);
+    displace(model, data, WP);
     constraint_positions(model, data, data.g_end);
     violation = penetration = 0.0;
     for (size_t j = 0; j < model.joints.size(); ++j)

@@ -22,7 +22,7 @@ BlockKind contact_block_kind(FrictionKind kind) {
 
 Data make_data(const Model& model) {
   Data data;
-  const int nu = model.nu, m = model.m;
+  const int nu = model.nu, m = model.n_rows;
   data.t = model.options.t0;
   data.t_eval = data.t;
   data.q.resize(model.nq);

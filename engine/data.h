@@ -91,6 +91,7 @@ struct RunStats {
   long solver_iterations = 0;
   int max_solver_iterations = 0;
   long nonconverged_steps = 0;
+  long nonconverged_corrections = 0;  ///< (S9) position solves that did not converge
   long factorisations = 0;
   double max_penetration = 0.0;
   double max_joint_violation = 0.0;

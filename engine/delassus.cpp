@@ -50,11 +50,11 @@ void assemble_delassus(const Model& model, Data& data) {
   } else {
     Eigen::MatrixXd& W = data.W_dense;
     W.setZero();
-    for (int r = 0; r < model.m; ++r) {
+    for (int r = 0; r < model.n_rows; ++r) {
       const ConstraintRow& row = data.rows[static_cast<size_t>(r)];
       for (int k = 0; k < row.ndof; ++k) W(row.dof[k], r) += row.W[k];
     }
-    for (int r = 0; r < model.m; ++r) {
+    for (int r = 0; r < model.n_rows; ++r) {
       data.scratch_nu = W.col(r);
       solve_mhat(model, data, data.scratch_nu, data.scratch_nu);
       data.V_dense.col(r) = data.scratch_nu;
@@ -65,7 +65,7 @@ void assemble_delassus(const Model& model, Data& data) {
 
   // b and the block activity.
   const double kappa = o.gap_stabilisation;
-  for (int r = 0; r < model.m; ++r)
+  for (int r = 0; r < model.n_rows; ++r)
     P.b(r) = row_dot(data.rows[static_cast<size_t>(r)], data.u_free) + data.rows[static_cast<size_t>(r)].w;
   if (!o.position_correction)
     for (size_t j = 0; j < model.joints.size(); ++j)

@@ -43,7 +43,7 @@ void compute_h(const Model& model, Data& data) {
         hb.noalias() -= b.K_lin * q;
         if (b.spins) {
           const double Omega = b.spin(data.t_eval), Omega_dot = b.spin.derivative(data.t_eval);
-          hb.noalias() -= Omega * (b.G_lin * u);
+          hb.noalias() -= Omega * (b.gyro_lin * u);
           hb.noalias() -= Omega * (b.Kc_lin * q);
           hb.noalias() -= Omega_dot * (b.NB_lin * q);
         }
@@ -109,7 +109,7 @@ void factorize(const Model& model, Data& data) {
     block.factored = true;
     block.Omega_factor = Omega;
     if (b.kind == BodyKind::kLinear) {
-      const Eigen::SparseMatrix<double> D_f = b.D_lin + Omega * b.G_lin;
+      const Eigen::SparseMatrix<double> D_f = b.D_lin + Omega * b.gyro_lin;
       const Eigen::SparseMatrix<double> K_f = b.K_lin + Omega * b.Kc_lin;
       const Eigen::SparseMatrix<double> Mhat =
           b.M_lin + (theta * o.dt) * D_f + (theta * theta * o.dt * o.dt) * K_f;
@@ -185,7 +185,7 @@ void free_velocity(const Model& model, Data& data) {
 void apply_impulses(const Model& model, Data& data) {
   Eigen::VectorXd& WLa = data.scratch_nu;
   WLa.setZero();
-  for (int r = 0; r < model.m; ++r) {
+  for (int r = 0; r < model.n_rows; ++r) {
     const ConstraintRow& row = data.rows[static_cast<size_t>(r)];
     const double La = data.La(r);
     if (La == 0.0) continue;

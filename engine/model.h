@@ -42,7 +42,7 @@ struct Body {
   Eigen::VectorXd f_lin;                              ///< constant generalised force [N]
   bool spins = false;                                 ///< prescribed spin Omega(t) below
   TimeFunction spin;                                  ///< Omega(t) [rad/s]
-  Eigen::SparseMatrix<double> G_lin, Kc_lin, NB_lin;  ///< per unit Omega, Omega, Omega' (may be empty)
+  Eigen::SparseMatrix<double> gyro_lin, Kc_lin, NB_lin;  ///< per unit Omega, Omega, Omega' (may be empty)
   // Layout, set by ModelBuilder::build.
   int q_offset = 0, u_offset = 0, nq = 0, nu = 0;
 };
@@ -105,7 +105,8 @@ struct Joint {
 ///                    plane normal to frame2's z axis
 ///   kSphereSphere    sphere (radius1) at frame1 against sphere (radius2) at frame2
 enum class ContactKind { kSpherePlane, kCircleInCircle, kSphereSphere };
-/// Friction directions of a contact: none, planar (one tangent in the plane normal to `axis`), spatial.
+/// Friction directions of a contact: none, planar (one tangent in the plane normal to frame2's
+/// z axis), spatial (two tangents; circle-in-circle: circumferential and axial).
 enum class FrictionKind { kNone, kPlanar, kSpatial };
 
 struct Contact {
@@ -129,7 +130,8 @@ enum class DelassusMethod {
   kDense,   ///< G = W^T (Mhat^-1 W) with dense W, one factor solve per column (reference)
 };
 enum class NonConvergencePolicy {
-  kWarn,    ///< keep the last iterate, count the step in the statistics
+  kWarn,    ///< keep the last iterate, count the step in the statistics (a diverged solve,
+            ///< non-finite La, throws SolverError under every policy)
   kRetry,   ///< retry once with Jacobi <-> Gauss-Seidel and 10x the iterations, then warn
   kStop,    ///< throw rubsim::SolverError with the statistics
 };
@@ -153,8 +155,10 @@ struct Options {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< [m/s^2]
   double output_interval = 1e-3;      ///< [s], an integer multiple of dt; 0: no output
   double flush_interval = 0.1;        ///< [s] of simulated time between file flushes
-  double refactor_tolerance = 1e-3;   ///< refactorise a spinning body's Mhat when Omega changed by
-                                      ///< more than this fraction of max(|Omega|, 1 rad/s) [-]
+  double refactor_tolerance = 0.05;   ///< refactorise a spinning body's Mhat when Omega changed by
+                                      ///< more than this fraction of max(|Omega|, 1 rad/s) [-];
+                                      ///< h always uses the exact Omega, the factor only sets how
+                                      ///< implicit the speed terms are (docs/decisions/0003)
 };
 
 /// User-extensible force element (one level of virtual interface, design: users extend here).
@@ -184,7 +188,7 @@ class Model {
   // Constraint row layout: joints first, then contacts (normal row, then tangent rows).
   std::vector<int> joint_row, joint_rows;       ///< first row and row count of each joint
   std::vector<int> contact_row, contact_rows;   ///< first row and row count of each contact
-  int m = 0;                                    ///< total constraint rows
+  int n_rows = 0;                               ///< total constraint rows (m in docs/theory.md)
   int output_every = 0;                         ///< steps between output rows (0: none)
 
   int find_body(const std::string& name) const;   ///< -1 if absent

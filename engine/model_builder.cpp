@@ -144,7 +144,7 @@ void ModelBuilder::set_spin(int body, const TimeFunction& Omega, const Eigen::Sp
   Body& b = model_.bodies[static_cast<size_t>(body)];
   b.spins = true;
   b.spin = Omega;
-  b.G_lin = G;
+  b.gyro_lin = G;
   b.Kc_lin = K_c;
   b.NB_lin = N_B;
 }
@@ -249,7 +249,7 @@ Model ModelBuilder::build() {
         if (b.K_lin.rows() != n || b.K_lin.cols() != n)
           fail(who + ": stiffness matrix must be " + std::to_string(n) + " x " + std::to_string(n));
         if (b.f_lin.size() == 0) b.f_lin = Eigen::VectorXd::Zero(n);
-        for (Eigen::SparseMatrix<double>* X : {&b.G_lin, &b.Kc_lin, &b.NB_lin}) {
+        for (Eigen::SparseMatrix<double>* X : {&b.gyro_lin, &b.Kc_lin, &b.NB_lin}) {
           if (X->size() == 0) X->resize(n, n);
           if (X->rows() != n || X->cols() != n)
             fail(who + ": speed-proportional matrices must be " + std::to_string(n) + " x " + std::to_string(n));
@@ -352,7 +352,7 @@ Model ModelBuilder::build() {
     model.contact_rows.push_back(1 + friction_row_count(c.friction));
     m += 1 + friction_row_count(c.friction);
   }
-  model.m = m;
+  model.n_rows = m;
 
   validate(model.options);
   const Options& o = model.options;

@@ -64,6 +64,7 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
   summary.solver_iterations = s.solver_iterations;
   summary.max_solver_iterations = s.max_solver_iterations;
   summary.nonconverged_steps = s.nonconverged_steps;
+  summary.nonconverged_corrections = s.nonconverged_corrections;
   summary.factorisations = s.factorisations;
   summary.max_penetration = s.max_penetration;
   summary.max_joint_violation = s.max_joint_violation;
@@ -78,7 +79,8 @@ std::string format_summary(const RunSummary& s) {
       << "solver iterations:     " << s.solver_iterations << " total, "
       << (s.steps > 0 ? static_cast<double>(s.solver_iterations) / s.steps : 0.0)
       << " per step, max " << s.max_solver_iterations << "\n"
-      << "non-converged steps:   " << s.nonconverged_steps << "\n"
+      << "non-converged steps:   " << s.nonconverged_steps << " (position corrections: "
+      << s.nonconverged_corrections << ")\n"
       << "factorisations:        " << s.factorisations << "\n"
       << "largest penetration:   " << s.max_penetration << " m\n"
       << "largest joint drift:   " << s.max_joint_violation << "\n"

@@ -23,6 +23,7 @@ struct RunSummary {
   long solver_iterations = 0;
   int max_solver_iterations = 0;
   long nonconverged_steps = 0;
+  long nonconverged_corrections = 0;
   long factorisations = 0;
   double max_penetration = 0.0;     ///< [m]
   double max_joint_violation = 0.0; ///< [m or rad]

@@ -4,10 +4,11 @@
 //   (S1)  predict_positions      positions and time where the laws are evaluated
 //   (S2)  evaluate_frames        frame kinematics at (q, u, t_eval)
 //         compute_h              smooth forces h(q, u, t_eval)
-//         evaluate_constraints   rows of W, w, g for joints and contacts; the active set
+//         evaluate_constraints   rows of W, w, g for joints and contacts
 //   (S3)  factorize              per-body iteration matrix Mhat, refactorised only when it changes
 //   (S5)  free_velocity          u_free = u + Mhat^-1 dt (h - theta dt K u)
-//         assemble_delassus      G = W^T Mhat^-1 W (sparse or dense path), b = W^T u_free + w + ...
+//         assemble_delassus      the active set (predicted gap with gd_free), G = W^T Mhat^-1 W
+//                                (sparse or dense path), b = W^T u_free + w + ...
 //   (S6)  solve_contacts         prox iteration for La, with the non-convergence policy
 //   (S7)  apply_impulses         u = u_free + Mhat^-1 W La
 //   (S8)  update_positions       q_{k+1}, t_{k+1}

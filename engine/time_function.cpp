@@ -50,38 +50,38 @@ double TimeFunction::derivative(double t) const {
 }
 
 double TimeFunction::integral(double t) const {
-  switch (kind) {
-    case TimeFunctionKind::kConstant: return a * t;
-    case TimeFunctionKind::kStep: return t > t0 ? a * (t - std::max(t0, 0.0)) : 0.0;
-    case TimeFunctionKind::kRamp: {
-      if (T <= 0.0) return t > t0 ? a * (t - t0) : 0.0;
-      if (t <= t0) return 0.0;
-      if (t <= t0 + T) return 0.5 * a * (t - t0) * (t - t0) / T;
-      return 0.5 * a * T + a * (t - t0 - T);
+  // prim(x): an antiderivative of f; the integral from 0 to t is prim(t) - prim(0).
+  const double w = kTwoPi * frequency;
+  auto prim = [&](double x) {
+    switch (kind) {
+      case TimeFunctionKind::kConstant: return a * x;
+      case TimeFunctionKind::kStep: return a * std::max(0.0, x - t0);
+      case TimeFunctionKind::kRamp:
+        if (T <= 0.0) return a * std::max(0.0, x - t0);
+        if (x <= t0) return 0.0;
+        if (x <= t0 + T) return 0.5 * a * (x - t0) * (x - t0) / T;
+        return 0.5 * a * T + a * (x - t0 - T);
+      case TimeFunctionKind::kSine:
+        if (x <= t0) return 0.0;
+        if (w == 0.0) return a * std::sin(phase) * (x - t0);
+        return a / w * (std::cos(w * t0 + phase) - std::cos(w * x + phase));
+      case TimeFunctionKind::kPulse: return a * std::clamp(x - t0, 0.0, std::max(T, 0.0));
+      case TimeFunctionKind::kTable: {
+        // Trapezoids from the first point (constant extension before it and after the last).
+        const double x0 = table_t.front();
+        if (x <= x0) return table_f.front() * (x - x0);
+        double sum = 0.0;
+        for (size_t i = 1; i < table_t.size() && table_t[i - 1] < x; ++i) {
+          const double s1 = std::min(x, table_t[i]);
+          sum += 0.5 * ((*this)(table_t[i - 1]) + (*this)(s1)) * (s1 - table_t[i - 1]);
+        }
+        if (x > table_t.back()) sum += table_f.back() * (x - table_t.back());
+        return sum;
+      }
     }
-    case TimeFunctionKind::kSine: {
-      if (t <= t0 || frequency == 0.0) return t > t0 ? a * std::sin(phase) * (t - t0) : 0.0;
-      const double w = kTwoPi * frequency;
-      return a / w * (std::cos(w * t0 + phase) - std::cos(w * t + phase));
-    }
-    case TimeFunctionKind::kPulse:
-      return a * std::max(0.0, std::min(t, t0 + T) - std::max(t0, 0.0)) * (t > t0 ? 1.0 : 0.0);
-    case TimeFunctionKind::kTable: {
-      // Trapezoids from 0 (constant extension before the first point).
-      double sum = 0.0, s_prev = 0.0, f_prev = (*this)(0.0);
-      auto add = [&](double s) {
-        const double f = (*this)(s);
-        sum += 0.5 * (f + f_prev) * (s - s_prev);
-        s_prev = s;
-        f_prev = f;
-      };
-      for (double ti : table_t)
-        if (ti > 0.0 && ti < t) add(ti);
-      add(t);
-      return sum;
-    }
-  }
-  return 0.0;
+    return 0.0;
+  };
+  return prim(t) - prim(0.0);
 }
 
 void validate(const TimeFunction& f, const std::string& owner) {

@@ -7,6 +7,7 @@ add_library(rubsim_rotor
   modal.cpp
   linear_rotor.cpp
   rigs.cpp
+  rub_state.cpp
 )
 target_link_libraries(rubsim_rotor PUBLIC Eigen3::Eigen PRIVATE rubsim_flags)
 

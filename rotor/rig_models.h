@@ -20,9 +20,6 @@
 
 namespace rubsim::rotor {
 
-/// rpm -> rad/s.
-constexpr double rpm(double n) { return n * 3.14159265358979323846 / 30.0; }
-
 /// Constant speed profile Omega(t) = Omega [rad/s].
 TimeFunction constant_speed(double Omega);
 

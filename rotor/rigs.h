@@ -40,6 +40,9 @@ struct RigData {
   double max_element_length = 0.0;  ///< [m], mesh size
 };
 
+/// Speed in rpm -> rad/s.
+constexpr double rpm(double n) { return n * 3.14159265358979323846 / 30.0; }
+
 /// The bearing mounting stiffness of [T Tables B.2, C.2], 6000 N/mm [N/m].
 constexpr double kNominalBearingStiffness = 6.0e6;
 

@@ -138,7 +138,7 @@ void require_same_model(const Model& yaml, const Model& cpp, int steps) {
   CHECK(yaml.options.output_interval == cpp.options.output_interval);
   CHECK(yaml.nq == cpp.nq);
   CHECK(yaml.nu == cpp.nu);
-  CHECK(yaml.m == cpp.m);
+  CHECK(yaml.n_rows == cpp.n_rows);
 
   Data a = make_data(yaml), b = make_data(cpp);
   for (int k = 0; k < steps; ++k) {

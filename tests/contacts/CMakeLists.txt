@@ -15,3 +15,10 @@ rubsim_add_test(test_contacts_no_malloc
 # Eigen's check is an eigen_assert, compiled out by NDEBUG: keep assertions on in this target.
 target_compile_definitions(test_contacts_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_contacts_no_malloc PRIVATE -UNDEBUG)
+
+# The regularised (Hunt-Crossley) contact element; its allocation check holds the executable's
+# only malloc override, so it is an executable of its own.
+rubsim_add_test(test_contacts_regularised SOURCES test_regularised.cpp
+                LIBS rubsim_contacts rubsim_elements)
+rubsim_add_test(test_contacts_regularised_alloc SOURCES test_regularised_no_malloc.cpp
+                LIBS rubsim_contacts)

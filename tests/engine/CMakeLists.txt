@@ -1,4 +1,4 @@
 # tests of engine/
 rubsim_add_test(test_h5_series SOURCES test_h5_series.cpp LIBS rubsim_h5)
-rubsim_add_test(test_engine SOURCES test_step.cpp test_model.cpp test_linear_body.cpp
+rubsim_add_test(test_engine SOURCES test_step.cpp test_model.cpp test_linear_body.cpp test_time_function.cpp
                 LIBS rubsim_test_support)

@@ -11,12 +11,12 @@ using Catch::Matchers::Contains;
 
 TEST_CASE("DOF and row layout", "[engine][model]") {
   const Model m = test::kitchen_sink(Options());
-  CHECK(m.nu == 4 + 3 * 4 + 6);
-  CHECK(m.nq == 4 + 3 * 4 + 7);
+  CHECK(m.nu == 4 + 3 * 4 + 6 + 6);
+  CHECK(m.nq == 4 + 3 * 4 + 7 + 7);
   int rows = 0;
   for (size_t j = 0; j < m.joints.size(); ++j) rows += m.joint_rows[j];
   for (size_t c = 0; c < m.contacts.size(); ++c) rows += m.contact_rows[c];
-  CHECK(rows == m.m);
+  CHECK(rows == m.n_rows);
 }
 
 TEST_CASE("bad input names the element and the quantity", "[engine][model][errors]") {

@@ -3,3 +3,8 @@ rubsim_add_test(test_rotor_beam_element SOURCES test_beam_element.cpp LIBS rubsi
 rubsim_add_test(test_rotor_shaft SOURCES test_shaft.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_modal SOURCES test_modal.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_rigs SOURCES test_rigs.cpp LIBS rubsim_rotor)
+rubsim_add_test(test_rotor_linear SOURCES test_linear_rotor.cpp LIBS rubsim_rotor)
+# The rotor as an engine element; test_rotor_alloc.cpp holds the process's only malloc override.
+rubsim_add_test(test_rotor_element
+  SOURCES test_rotor_element.cpp test_ring_rub.cpp test_craig_bampton_time.cpp test_rotor_alloc.cpp
+  LIBS rubsim_rotor_element)

@@ -1,5 +1,10 @@
 #include "tests/support/models.h"
 
+#include <memory>
+
+#include "engine/data.h"
+#include "engine/stages.h"
+
 #include <cmath>
 
 namespace rubsim::test {
@@ -172,7 +177,15 @@ Model kitchen_sink(const Options& options) {
   Eigen::VectorXd f = Eigen::VectorXd::Constant(n, -0.5 * kG);
   const int chain = b.add_linear_body("chain", M, D, K, f, Eigen::VectorXd::Zero(n),
                                       Eigen::VectorXd::Constant(n, -0.2));
-  const int tip = b.add_node_frame("chain-tip", chain, {2.0, 0.0, 0.0}, {{-1, n - 1, -1}}, {{-1, -1, -1}});
+  // Spinning at a constant speed with a small skew (gyroscopic-like) coupling of DOFs 0 and 1.
+  Eigen::SparseMatrix<double> Gyro(n, n);
+  Gyro.insert(0, 1) = 1e-3;
+  Gyro.insert(1, 0) = -1e-3;
+  TimeFunction Omega;
+  Omega.a = 100.0;
+  b.set_spin(chain, Omega, Gyro, Eigen::SparseMatrix<double>(), Eigen::SparseMatrix<double>());
+  const int tip = b.add_node_frame("chain-tip", chain, {2.0, 0.0, 0.0}, {{-1, n - 1, -1}},
+                                   {{-1, -1, -1}}, true);
   Contact stop;
   stop.name = "chain-stop";
   stop.kind = ContactKind::kSpherePlane;
@@ -261,6 +274,35 @@ Model kitchen_sink(const Options& options) {
   ground.mu = 0.4;
   ground.e = 0.3;
   b.add_contact(ground);
+  // Second sphere resting on the first one's neighbour: sphere-sphere contact with spatial friction,
+  // tied to ground by a spherical joint through a stick; a user force element (air drag).
+  b.add_spatial_body("sphere2", 0.1, Eigen::Matrix3d::Identity() * 1e-4, {3.0, 0.2, 0.0});
+  Contact stack;
+  stack.name = "sphere-sphere";
+  stack.kind = ContactKind::kSphereSphere;
+  stack.frame1 = b.find_frame("sphere2");
+  stack.frame2 = b.find_frame("sphere");
+  stack.radius1 = 0.05;
+  stack.radius2 = 0.05;
+  stack.friction = FrictionKind::kSpatial;
+  stack.mu = 0.2;
+  b.add_contact(stack);
+  Joint tether;
+  tether.name = "tether";
+  tether.kind = JointKind::kSpherical;
+  tether.frame1 = b.add_frame("sphere2-top", b.find_body("sphere2"), {0.0, 0.3, 0.0});
+  tether.frame2 = b.add_frame("tether-anchor", -1, {3.0, 0.5, 0.0});
+  b.add_joint(tether);
+  struct Drag : ForceElement {
+    int frame;
+    explicit Drag(int f) : frame(f) {}
+    std::string name() const override { return "drag"; }
+    void add_h(const Model&, const Data& data, Eigen::VectorXd& h) const override {
+      const FrameState& F = data.frames[static_cast<size_t>(frame)];
+      add_frame_wrench(F, -0.01 * F.v, Eigen::Vector3d::Zero(), h);
+    }
+  };
+  b.add_force_element(std::make_shared<Drag>(b.find_frame("sphere2")));
   ExternalLoad spin;
   spin.name = "rotating";
   spin.frame = b.find_frame("sphere");

@@ -23,6 +23,39 @@ constexpr double kCondensation = 1e-12;
 /// The accuracy the fclib replays must reach, the Siconos measure (Q6) [-]: issue 7's target.
 constexpr double kFclibError = 1e-8;
 
+// ---- contacts: regularised Hunt-Crossley contact (contacts/regularised.h) -------------------
+/// The law (H2), (H4) and the wrenches (H5) against their closed forms: round-off of a few
+/// products of order 1 (measured 0 at printed precision); 1e-12.
+constexpr double kRegularisedLaw = 1e-12;
+/// Undamped ball drop (c_c = 1e9 N/m^1.5, 1 m/s), midpoint scheme at dt = 1e-6 s (about 800
+/// steps in contact): |v_out / v_in - 1| measured 5.5e-9; 1e-7. (The theta scheme with its
+/// explicit h gains 3.5e-3 here; see contacts/README.md.)
+constexpr double kRegularisedElastic = 1e-7;
+/// Hunt & Crossley's alpha = (1 - e) / v_in against the measured restitution (ball drop, midpoint,
+/// dt = 1e-6 s): measured e_eff = 0.9090 for e = 0.9 and 0.7680 for e = 0.7 (and 0.6630 for 0.5,
+/// 0.5813 for 0.3: the relation is a first-order one in 1 - e); bounds 0.012 and 0.08.
+constexpr double kHuntCrossleyRestitution09 = 0.012;
+constexpr double kHuntCrossleyRestitution07 = 0.08;
+/// The same restitution at v_in = 0.2 m/s, c_c = 1e10 N/m^1.5 (a scaling invariant): measured
+/// differences <= 1.4e-7 (time discretisation); 1e-6.
+constexpr double kHuntCrossleyScaling = 1e-6;
+/// Resting ball after 0.2 s (damping ratio ~0.2 at the static point): penetration against
+/// (m g / c_c)^(2/3) measured 6.3e-12 relative, force against m g 0; 1e-9.
+constexpr double kRegularisedStatic = 1e-9;
+/// Sliding block: speed against v0 - mu g t while sliding (constant force, exact up to the
+/// round-off of 3e4 additions; measured 0) [m/s].
+constexpr double kRegularisedSlideSpeed = 1e-10;
+/// Its stop distance against (v0^2 + v_eps^2) / (2 mu g), relative: measured 2.9e-8 (the v_eps^2
+/// term is 1e-6 of it and is resolved); 2e-7.
+constexpr double kRegularisedSlideDistance = 2e-7;
+/// Disk pressed into the ring: set-valued N and |F_T| against F / sqrt(1 + mu^2), mu N (solver
+/// tolerance level; measured < 1e-10 relative); 1e-6.
+constexpr double kRingPressSetValued = 1e-6;
+/// The same for the regularised contact, time mean over 0.05 s after settling: measured 1.4e-4
+/// (N, |F_T|) and 7e-5 (penetration against (N / c_c)^(2/3)) relative, the remainder of the
+/// undamped tangential sway the start excites; 1e-3.
+constexpr double kRingPressRegularised = 1e-3;
+
 // ---- engine ------------------------------------------------------------------------------------
 /// Dense vs sparse Delassus: same factor, different summation order; 2000 steps of the kitchen-sink
 /// model differ at round-off level (measured ~1e-13), amplified by impacts.
@@ -136,5 +169,45 @@ constexpr double kRotorReductionTruncated = 1e-3;
 constexpr double kRotorRigFrequency = 0.07;
 /// Rig frequencies at 20 mm and 5 mm elements: measured <= 2.4e-7; 1e-4.
 constexpr double kRotorRigMesh = 1e-4;
+
+// ---- rotor element (rotor/rotor_element.h, linear_rotor.h, rig_models.h) ---------------------
+/// Dense generalised eigensolver: |lambda_reduced - lambda_full| / lambda_max for a similarity
+/// transformation (Craig-Bampton with every interior mode): round-off eps ||K|| / ||M||, measured
+/// 1.5e-16 (the 6e-10 relative error of the lowest omega is this absolute round-off); 1e-12.
+constexpr double kRotorEigenRoundOff = 1e-12;
+/// Jeffcott steady unbalance amplitude from the time simulation (dt = 1e-4 s, theta = 0.5, fit
+/// over 0.2 s after 0.4 s) against m e w^2 / |k - m w^2 + i d w|, relative: TODO.
+constexpr double kRotorJeffcottAmplitude = 1e-3;
+/// Its phase against -atan2(d w, k - m w^2) [rad]: TODO.
+constexpr double kRotorJeffcottPhase = 1e-3;
+/// 40-element shaft, all modes excited, 5000 steps at 500 rpm: relative energy growth: TODO.
+constexpr double kRotorStiffEnergy = 1e-9;
+/// Free vibration frequency from zero crossings over 1 s against the first standing
+/// eigenfrequency: TODO.
+constexpr double kRotorFreeVibration = 1e-3;
+/// Craig-Bampton (boundary: magnetic and auxiliary disks, 4 + 4 + 2 modes) against the full 12 mm
+/// rig: frequencies below half the cut-off and the unbalance response at 500 rpm: TODO.
+constexpr double kRotorCraigBamptonFrequency = 1e-3;
+/// Craig-Bampton (6 + 6 + 2 modes) against the full model, impact of the disk on the ring:
+/// first impulse and orbit over 50 ms, relative: TODO.
+constexpr double kRotorCraigBamptonImpact = 2e-2;
+/// Rubbing disk: |La_T| = mu La_N while slipping, relative to La_N: TODO.
+constexpr double kRotorRubSlip = 1e-6;
+/// Mean torsion of the rubbing disk against -sign(Omega) mu N R C_phi (quasi-static): TODO.
+constexpr double kRotorRubTorsion = 0.05;
+
+// ---- rotor: rub-state classification (rotor/rub_state.h) --------------------------------------
+/// Synthetic orbits: whirl ratio and fractions are sums of a few hundred exact angle steps
+/// (measured TODO); 1e-12.
+constexpr double kRubStateExact = 1e-12;
+/// Set-valued full annular rub (disk driven by a rotating load, dt = 1e-4 s): whirl ratio 1 and
+/// the brief's 0.01.
+constexpr double kRubStateSynchronous = 0.01;
+/// Rolling backward whirl, set-valued: whirl ratio against -R_d / c and N against
+/// (m (omega R_d / c)^2 - k) c, relative (TODO).
+constexpr double kRubStateRolling = 1e-3;
+/// Rolling backward whirl, regularised (penetration ~2 % of c widens the orbit): ratio against
+/// -R_d / (c + delta) and N (TODO).
+constexpr double kRubStateRollingRegularised = 1e-2;
 
 }  // namespace rubsim::tol

@@ -1,0 +1,270 @@
+#include "rotor/rub_state.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rubsim::rotor {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925287;
+constexpr double kPi = 3.141592653589793238462643;
+
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument("rub-state classification: " + what);
+}
+
+std::string num(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void check_size(const char* name, size_t size, size_t n) {
+  if (size != n)
+    fail(std::string(name) + " has " + std::to_string(size) + " samples, t has " + std::to_string(n));
+}
+
+void check_finite(const char* name, const std::vector<double>& v) {
+  for (size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k])) fail(std::string(name) + "[" + std::to_string(k) + "] is not finite");
+}
+
+// Wraps an angle difference to (-pi, pi].
+double wrap(double a) {
+  a = std::remainder(a, kTwoPi);
+  return a <= -kPi ? a + kTwoPi : a;
+}
+
+}  // namespace
+
+std::vector<double> phase_angle(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size())
+    fail("y has " + std::to_string(y.size()) + " samples, x has " + std::to_string(x.size()));
+  std::vector<double> psi(x.size());
+  for (size_t k = 0; k < x.size(); ++k) psi[k] = std::atan2(y[k], x[k]);  // (RS1)
+  return psi;
+}
+
+std::vector<double> unwrapped_phase_angle(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> psi = phase_angle(x, y);
+  for (size_t k = 1; k < psi.size(); ++k) psi[k] = psi[k - 1] + wrap(psi[k] - psi[k - 1]);  // (RS1)
+  return psi;
+}
+
+int severity(RubState state) {
+  switch (state) {
+    case RubState::kNoContact: return 0;
+    case RubState::kFullAnnularRub: return 1;
+    case RubState::kUnclassified: return 2;
+    case RubState::kPartialRub: return 3;
+    case RubState::kBackwardWhirl: return 4;
+  }
+  return 0;
+}
+
+RubState classify_revolution(double contact_fraction, int impacts, double whirl_ratio,
+                             const RubStateOptions& o) {
+  if (contact_fraction <= o.no_contact_fraction && impacts == 0) return RubState::kNoContact;  // (RS5)
+  if (contact_fraction >= o.backward_fraction && whirl_ratio <= -o.backward_ratio)
+    return RubState::kBackwardWhirl;                                                      // (RS6)
+  if (contact_fraction >= o.permanent_fraction &&
+      std::abs(whirl_ratio - 1.0) <= o.synchronous_tolerance)
+    return RubState::kFullAnnularRub;                                                     // (RS7)
+  if (contact_fraction < o.permanent_fraction) return RubState::kPartialRub;              // (RS8)
+  return RubState::kUnclassified;                                                         // (RS9)
+}
+
+RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
+  // Validation: sizes, finiteness, monotonic time and spin.
+  const size_t n = h.t.size();
+  if (n < 2) fail("need at least 2 samples, got " + std::to_string(n));
+  check_size("x", h.x.size(), n);
+  check_size("y", h.y.size(), n);
+  if (!h.contact.empty()) check_size("contact", h.contact.size(), n);
+  if (!h.la_N.empty()) check_size("la_N", h.la_N.size(), n);
+  if (h.contact.empty() && h.la_N.empty()) fail("neither contact flags nor normal forces la_N given");
+  if (h.gamma.empty()) {
+    if (h.Omega.empty()) fail("neither the spin angle gamma nor the spin speed Omega given");
+    check_size("Omega", h.Omega.size(), n);
+    check_finite("Omega", h.Omega);
+  } else {
+    check_size("gamma", h.gamma.size(), n);
+    check_finite("gamma", h.gamma);
+  }
+  check_finite("t", h.t);
+  check_finite("x", h.x);
+  check_finite("y", h.y);
+  check_finite("la_N", h.la_N);
+  for (size_t k = 1; k < n; ++k)
+    if (!(h.t[k] > h.t[k - 1]))
+      fail("t must increase strictly, t[" + std::to_string(k) + "] = " + num(h.t[k]) + " s after " +
+           num(h.t[k - 1]) + " s");
+  for (size_t k = 0; k < h.la_N.size(); ++k)
+    if (h.la_N[k] < 0.0)
+      fail("normal force la_N[" + std::to_string(k) + "] must be >= 0 N, got " + num(h.la_N[k]) + " N");
+  if (!(h.delta0 > 0.0) || !std::isfinite(h.delta0))
+    fail("clearance delta0 must be > 0 m, got " + num(h.delta0) + " m");
+  if (o.min_samples_per_revolution < 2)
+    fail("options: min_samples_per_revolution must be >= 2, got " +
+         std::to_string(o.min_samples_per_revolution));
+
+  RubClassification out;
+  // (RS2) spin angle
+  out.gamma = h.gamma;
+  if (out.gamma.empty()) {
+    out.gamma.assign(n, 0.0);
+    for (size_t k = 1; k < n; ++k)
+      out.gamma[k] = out.gamma[k - 1] + 0.5 * (h.Omega[k - 1] + h.Omega[k]) * (h.t[k] - h.t[k - 1]);
+  }
+  const std::vector<double>& gamma = out.gamma;
+  const double direction = gamma[n - 1] >= gamma[0] ? 1.0 : -1.0;
+  for (size_t k = 1; k < n; ++k)
+    if (direction * (gamma[k] - gamma[k - 1]) < 0.0)
+      fail("spin angle must be monotonic, gamma[" + std::to_string(k) + "] = " + num(gamma[k]) +
+           " rad turns back from " + num(gamma[k - 1]) + " rad");
+  // (RS1) phase angle of the rotor centre
+  out.phase = phase_angle(h.x, h.y);
+  out.phase_unwrapped = unwrapped_phase_angle(h.x, h.y);
+  const std::vector<double>& psi = out.phase_unwrapped;
+
+  auto closed = [&](size_t k) {
+    return h.contact.empty() ? h.la_N[k] > o.contact_force_threshold : h.contact[k] != 0;
+  };
+  auto force = [&](size_t k) { return h.la_N.empty() ? 0.0 : h.la_N[k]; };
+  // (RS3) revolution index of each sample
+  auto revolution = [&](size_t k) {
+    return static_cast<long>(
+        std::floor((direction * (gamma[k] - gamma[0]) + o.revolution_tolerance) / kTwoPi));
+  };
+
+  size_t a = 0;  // first sample of the current revolution
+  while (a < n) {
+    const long j = revolution(a);
+    size_t b = a + 1;
+    while (b < n && revolution(b) == j) ++b;
+    if (b >= n) break;  // incomplete last revolution
+    if (static_cast<int>(b - a) < o.min_samples_per_revolution)
+      fail("revolution " + std::to_string(j) + " has " + std::to_string(b - a) +
+           " samples, fewer than min_samples_per_revolution = " +
+           std::to_string(o.min_samples_per_revolution) + " (sample the spin more finely)");
+    // (RS4) figures of revolution j, samples [a, b), closed by sample b
+    RevolutionStats r;
+    r.index = static_cast<int>(j);
+    r.first_sample = static_cast<int>(a);
+    r.end_sample = static_cast<int>(b);
+    r.t_begin = h.t[a];
+    r.t_end = h.t[b];
+    const double T = r.t_end - r.t_begin;
+    double contact_time = 0.0, impulse = 0.0, contact_impulse = 0.0, radius_time = 0.0;
+    for (size_t k = a; k < b; ++k) {
+      const double dt = h.t[k + 1] - h.t[k];
+      const double radius = std::hypot(h.x[k], h.y[k]);
+      const double f = force(k);
+      impulse += f * dt;
+      radius_time += radius * dt;
+      r.peak_force = std::max(r.peak_force, f);
+      r.max_radius = std::max(r.max_radius, radius);
+      if (closed(k)) {
+        contact_time += dt;
+        contact_impulse += f * dt;
+        if (k > 0 && !closed(k - 1)) ++r.impacts;
+      }
+    }
+    r.contact_fraction = contact_time / T;
+    r.mean_force = impulse / T;
+    r.mean_contact_force = contact_time > 0.0 ? contact_impulse / contact_time : 0.0;
+    r.mean_radius = radius_time / T;
+    r.max_radius_ratio = r.max_radius / h.delta0;
+    r.whirl_angle = psi[b] - psi[a];
+    r.spin_angle = gamma[b] - gamma[a];
+    r.whirl_ratio = r.whirl_angle / r.spin_angle;
+    r.whirl = std::abs(r.whirl_ratio) < o.stationary_ratio ? WhirlDirection::kNone
+              : r.whirl_ratio > 0.0                        ? WhirlDirection::kForward
+                                                           : WhirlDirection::kBackward;
+    r.state = classify_revolution(r.contact_fraction, r.impacts, r.whirl_ratio, o);  // (RS5)-(RS9)
+    out.revolutions.push_back(r);
+    a = b;
+  }
+  out.summary = summarize(out.revolutions);
+  return out;
+}
+
+RubSummary summarize(const std::vector<RevolutionStats>& revolutions) {
+  RubSummary s;
+  s.revolutions = static_cast<int>(revolutions.size());
+  if (revolutions.empty()) return s;
+  double time = 0.0, contact_time = 0.0, impulse = 0.0;
+  s.min_whirl_ratio = s.max_whirl_ratio = revolutions.front().whirl_ratio;
+  for (const RevolutionStats& r : revolutions) {
+    ++s.histogram[static_cast<size_t>(r.state)];
+    const double T = r.t_end - r.t_begin;
+    time += T;
+    contact_time += r.contact_fraction * T;
+    impulse += r.mean_force * T;
+    s.impacts += r.impacts;
+    s.peak_force = std::max(s.peak_force, r.peak_force);
+    s.max_radius = std::max(s.max_radius, r.max_radius);
+    s.min_whirl_ratio = std::min(s.min_whirl_ratio, r.whirl_ratio);
+    s.max_whirl_ratio = std::max(s.max_whirl_ratio, r.whirl_ratio);
+  }
+  s.contact_fraction = contact_time / time;
+  s.mean_force = impulse / time;
+  // (RS10) dominant state: most revolutions, ties to the more severe state
+  int best = -1;
+  for (int i = 0; i < kRubStateCount; ++i) {
+    const RubState state = static_cast<RubState>(i);
+    const int count = s.histogram[static_cast<size_t>(i)];
+    if (count == 0) continue;
+    if (best < 0 || count > s.histogram[static_cast<size_t>(best)] ||
+        (count == s.histogram[static_cast<size_t>(best)] &&
+         severity(state) > severity(static_cast<RubState>(best))))
+      best = i;
+  }
+  s.dominant = static_cast<RubState>(best);
+  s.final_state = revolutions.back().state;
+  return s;
+}
+
+const char* to_string(RubState state) {
+  switch (state) {
+    case RubState::kNoContact: return "no contact";
+    case RubState::kPartialRub: return "partial rub";
+    case RubState::kFullAnnularRub: return "synchronous full annular rub";
+    case RubState::kBackwardWhirl: return "backward whirl";
+    case RubState::kUnclassified: return "unclassified";
+  }
+  return "?";
+}
+
+const char* to_string(WhirlDirection direction) {
+  switch (direction) {
+    case WhirlDirection::kNone: return "none";
+    case WhirlDirection::kForward: return "forward";
+    case WhirlDirection::kBackward: return "backward";
+  }
+  return "?";
+}
+
+std::string format_rub_summary(const RubSummary& s) {
+  std::ostringstream o;
+  o << "rub state: " << s.revolutions << " revolutions";
+  if (s.revolutions == 0) {
+    o << " (none complete)\n";
+    return o.str();
+  }
+  o << ", dominant " << to_string(s.dominant) << ", final " << to_string(s.final_state) << "\n";
+  o << "  revolutions per state:";
+  for (int i = 0; i < kRubStateCount; ++i)
+    o << (i ? ", " : " ") << to_string(static_cast<RubState>(i)) << " "
+      << s.histogram[static_cast<size_t>(i)];
+  o << "\n  contact fraction " << s.contact_fraction << ", impacts " << s.impacts
+    << ", whirl/spin ratio " << s.min_whirl_ratio << " .. " << s.max_whirl_ratio << "\n";
+  o << "  contact force peak " << s.peak_force << " N, mean " << s.mean_force
+    << " N; max orbit radius " << s.max_radius << " m\n";
+  return o.str();
+}
+
+}  // namespace rubsim::rotor
