@@ -6,3 +6,7 @@ target_compile_definitions(bench_fclib PRIVATE RUBSIM_FCLIB_DIR="${PROJECT_SOURC
 # Time stepper on contact-rich models (uses the test model factories).
 add_executable(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/models.cpp)
 target_link_libraries(bench_step PRIVATE benchmark::benchmark rubsim_engine rubsim_flags)
+
+# Rotor rubbing in a ring: shafts of 10, 100, 1000 elements, the 12 mm rig full and reduced.
+add_executable(bench_rotor bench_rotor.cpp)
+target_link_libraries(bench_rotor PRIVATE benchmark::benchmark rubsim_rotor_element rubsim_flags)

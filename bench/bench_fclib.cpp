@@ -1,10 +1,16 @@
-// Time for prox Gauss-Seidel to reach the Siconos accuracy (Q6) 1e-4 and 1e-8 from La = 0 on
-// each fclib problem (issue 7: no slower than Siconos' NSGS, shared/fclib/README.md).
+// Time for prox Gauss-Seidel and for the semi-smooth Newton solver (contacts/newton_solver.h) to
+// reach the Siconos accuracy (Q6) 1e-4 and 1e-8 from La = 0 on each fclib problem (issue 7: no
+// slower than Siconos' NSGS, and Newton no slower than Siconos' Newton and PROX on
+// spheres-in-a-box; shared/fclib/README.md).
 //
 //   bench_fclib [--benchmark_filter=...]      data: RUBSIM_FCLIB_DIR (environment) or the
 //                                              tests/data/fclib folder of the source tree
 // Counters: iterations (sweeps), error (fclib_error at exit), converged (1 or 0).
 // local:N is ProxOptions::local_iterations (1: plain prox sweep, the default).
+// newton: solve_newton with default NewtonOptions but tol_fclib (counters: iterations = Newton
+// iterations, i.e. factorisations; line_search = merit evaluations; fallbacks = prox fallbacks).
+// newton_cold: the same with a fresh NewtonWorkspace per solve, i.e. including the pattern of J
+// and the symbolic analysis that a warm workspace keeps between solves of one pattern.
 // The problem is read and condensed once, outside the timed loop; each timed solve starts from
 // zero with a sized workspace, as Siconos' figures are for the solver call alone.
 #include <benchmark/benchmark.h>
@@ -14,6 +20,7 @@
 #include <vector>
 
 #include "contacts/fclib_io.h"
+#include "contacts/newton_solver.h"
 #include "contacts/prox_solver.h"
 
 namespace {
@@ -58,6 +65,30 @@ void solve_to_accuracy(benchmark::State& state, const rubsim::ContactProblem& pr
   state.counters["converged"] = stats.status == rubsim::SolveStatus::kConverged ? 1 : 0;
 }
 
+void newton_to_accuracy(benchmark::State& state, const rubsim::ContactProblem& problem, double tol,
+                        bool cold) {
+  rubsim::NewtonOptions options;
+  options.tol_fclib = tol;
+  rubsim::NewtonWorkspace work;
+  Eigen::VectorXd La = Eigen::VectorXd::Zero(problem.rows());
+  rubsim::NewtonStats stats = rubsim::solve_newton(problem, options, La, work);  // sizes work
+  for (auto _ : state) {
+    La.setZero();
+    if (cold) {
+      rubsim::NewtonWorkspace fresh;
+      stats = rubsim::solve_newton(problem, options, La, fresh);
+    } else {
+      stats = rubsim::solve_newton(problem, options, La, work);
+    }
+    benchmark::DoNotOptimize(La.data());
+  }
+  state.counters["iterations"] = stats.iterations;
+  state.counters["error"] = stats.fclib_error;
+  state.counters["converged"] = stats.status == rubsim::SolveStatus::kConverged ? 1 : 0;
+  state.counters["line_search"] = stats.line_search_steps;
+  state.counters["fallbacks"] = stats.fallbacks;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,6 +108,15 @@ int main(int argc, char** argv) {
         const rubsim::ContactProblem* problem = &problems[k];
         benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
           solve_to_accuracy(state, *problem, tol, local, max_iterations);
+        })->Unit(benchmark::kMicrosecond);
+      }
+      for (const bool cold : {false, true}) {
+        const std::string name = std::string("fclib/") + kProblems[k].label +
+                                 (tol == 1e-4 ? "/tol:1e-4" : "/tol:1e-8") +
+                                 (cold ? "/newton_cold" : "/newton");
+        const rubsim::ContactProblem* problem = &problems[k];
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+          newton_to_accuracy(state, *problem, tol, cold);
         })->Unit(benchmark::kMicrosecond);
       }
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "contacts/geometry.h"
 #include "engine/stages.h"
@@ -70,8 +71,10 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
     : p_(std::move(parameters)) {
   if (p_.name.empty()) fail("Hunt-Crossley contact: empty name");
   const std::string w = who(p_);
-  if (p_.frame1 < 0) fail(w + ": frame1 index " + std::to_string(p_.frame1) + " does not name a frame");
-  if (p_.frame2 < 0) fail(w + ": frame2 index " + std::to_string(p_.frame2) + " does not name a frame");
+  if (p_.frame1 < 0)
+    fail(w + ": frame1 index " + std::to_string(p_.frame1) + " does not name a frame");
+  if (p_.frame2 < 0)
+    fail(w + ": frame2 index " + std::to_string(p_.frame2) + " does not name a frame");
   if (p_.frame1 == p_.frame2) fail(w + ": frame1 and frame2 are the same frame");
   if (!(p_.radius1 >= 0.0) || !std::isfinite(p_.radius1))
     fail(w + ": radius1 must be >= 0 m, got " + num(p_.radius1) + " m");
@@ -82,10 +85,11 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
       p_.normal.normalize();
       break;
     case ContactKind::kCircleInCircle:
-      if (!(p_.radius1 > 0.0)) fail(w + ": disk radius1 must be > 0 m, got " + num(p_.radius1) + " m");
+      if (!(p_.radius1 > 0.0))
+        fail(w + ": disk radius1 must be > 0 m, got " + num(p_.radius1) + " m");
       if (!(p_.radius2 > p_.radius1) || !std::isfinite(p_.radius2))
-        fail(w + ": ring radius2 = " + num(p_.radius2) + " m must exceed disk radius1 = " +
-             num(p_.radius1) + " m (clearance must be > 0)");
+        fail(w + ": ring radius2 = " + num(p_.radius2) +
+             " m must exceed disk radius1 = " + num(p_.radius1) + " m (clearance must be > 0)");
       break;
     case ContactKind::kSphereSphere:
       if (!(p_.radius2 >= 0.0) || !std::isfinite(p_.radius2))
@@ -119,8 +123,8 @@ HuntCrossleyState HuntCrossleyContact::state(const Model& model, const Data& dat
   const FrameState& F2 = data.frames[static_cast<size_t>(p_.frame2)];
   const ContactGeometry geo = geometry(p_, F1, F2);
   const Eigen::Vector3d v_rel = point_velocity(F1, geo.p1) - point_velocity(F2, geo.p2);
-  const double gd_N = geo.n.dot(v_rel);                           // (H1)
-  const Eigen::Vector3d gd_T = v_rel - gd_N * geo.n;              // (H3)
+  const double gd_N = geo.n.dot(v_rel);               // (H1)
+  const Eigen::Vector3d gd_T = v_rel - gd_N * geo.n;  // (H3)
   HuntCrossleyState s;
   s.n = geo.n;
   s.p1 = geo.p1;
@@ -134,7 +138,7 @@ void HuntCrossleyContact::add_h(const Model& model, const Data& data, Eigen::Vec
   if (!s.closed) return;
   const FrameState& F1 = data.frames[static_cast<size_t>(p_.frame1)];
   const FrameState& F2 = data.frames[static_cast<size_t>(p_.frame2)];
-  const Eigen::Vector3d F = s.F_N * s.n + s.F_T;                  // (H5) on contour 1
+  const Eigen::Vector3d F = s.F_N * s.n + s.F_T;  // (H5) on contour 1
   add_frame_wrench(F1, F, (s.p1 - F1.r).cross(F), h);
   add_frame_wrench(F2, -F, (s.p2 - F2.r).cross(-F), h);
 }
@@ -168,7 +172,8 @@ const HuntCrossleyContact* find_hunt_crossley_contact(const Model& model, const 
   return nullptr;
 }
 
-HuntCrossleyState hunt_crossley_state(const Model& model, const Data& data, const std::string& name) {
+HuntCrossleyState hunt_crossley_state(const Model& model, const Data& data,
+                                      const std::string& name) {
   const HuntCrossleyContact* contact = find_hunt_crossley_contact(model, name);
   if (!contact) throw std::invalid_argument("no Hunt-Crossley contact '" + name + "' in the model");
   return contact->state(model, data);
@@ -176,7 +181,8 @@ HuntCrossleyState hunt_crossley_state(const Model& model, const Data& data, cons
 
 double hunt_crossley_alpha(double e, double v_in) {
   if (!(e > 0.0 && e <= 1.0))
-    throw std::invalid_argument("Hunt-Crossley alpha: restitution e must be in (0, 1], got " + num(e));
+    throw std::invalid_argument("Hunt-Crossley alpha: restitution e must be in (0, 1], got " +
+                                num(e));
   if (!(v_in > 0.0) || !std::isfinite(v_in))
     throw std::invalid_argument("Hunt-Crossley alpha: impact velocity v_in must be > 0 m/s, got " +
                                 num(v_in) + " m/s");

@@ -49,28 +49,28 @@ namespace rubsim {
 struct HuntCrossleyParameters {
   std::string name;
   ContactKind kind = ContactKind::kSpherePlane;
-  int frame1 = -1, frame2 = -1;                          ///< Model::frames indices
-  double radius1 = 0.0;  ///< sphere / disk radius [m] (>= 0; disk of a ring contact > 0)
-  double radius2 = 0.0;  ///< second sphere [m] (>= 0) or ring inner radius [m] (> radius1)
+  int frame1 = -1, frame2 = -1;  ///< Model::frames indices
+  double radius1 = 0.0;          ///< sphere / disk radius [m] (>= 0; disk of a ring contact > 0)
+  double radius2 = 0.0;          ///< second sphere [m] (>= 0) or ring inner radius [m] (> radius1)
   Eigen::Vector3d normal = Eigen::Vector3d::UnitY();  ///< plane normal in frame2 (sphere-plane)
-  double c_c = 0.0;      ///< contact stiffness [N/m^(3/2)], > 0            (H2) [T 2.72]
-  double alpha = 0.0;    ///< Hunt-Crossley damping [s/m], >= 0             (H2) [T 2.73]
-  double mu = 0.0;       ///< Coulomb coefficient [-], >= 0 (0: frictionless) (H4) [T 2.75]
-  double v_eps = 1e-3;   ///< slip velocity where sat saturates [m/s], > 0 (v_eps = 1/n_c) (H4)
+  double c_c = 0.0;     ///< contact stiffness [N/m^(3/2)], > 0            (H2) [T 2.72]
+  double alpha = 0.0;   ///< Hunt-Crossley damping [s/m], >= 0             (H2) [T 2.73]
+  double mu = 0.0;      ///< Coulomb coefficient [-], >= 0 (0: frictionless) (H4) [T 2.75]
+  double v_eps = 1e-3;  ///< slip velocity where sat saturates [m/s], > 0 (v_eps = 1/n_c) (H4)
 };
 
 /// The contact state at one instant, all vectors in world coordinates.
 struct HuntCrossleyState {
-  double g_N = 0.0;         ///< normal gap [m] (negative: penetration)
-  double delta = 0.0;       ///< penetration max(0, -g_N) [m]                          (H1)
-  double delta_dot = 0.0;   ///< penetration rate -gd_N [m/s]                           (H1)
-  double F_N = 0.0;         ///< normal force magnitude [N], >= 0                       (H2)
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();      ///< unit normal, contour 2 into 1
-  Eigen::Vector3d gd_T = Eigen::Vector3d::Zero();   ///< slip velocity of 1 relative to 2 [m/s] (H3)
-  Eigen::Vector3d F_T = Eigen::Vector3d::Zero();    ///< friction force on contour 1 [N]  (H4)
-  Eigen::Vector3d p1 = Eigen::Vector3d::Zero();     ///< contact point on contour 1 [m]
-  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();     ///< contact point on contour 2 [m]
-  bool closed = false;      ///< delta > 0
+  double g_N = 0.0;        ///< normal gap [m] (negative: penetration)
+  double delta = 0.0;      ///< penetration max(0, -g_N) [m]                          (H1)
+  double delta_dot = 0.0;  ///< penetration rate -gd_N [m/s]                           (H1)
+  double F_N = 0.0;        ///< normal force magnitude [N], >= 0                       (H2)
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();     ///< unit normal, contour 2 into 1
+  Eigen::Vector3d gd_T = Eigen::Vector3d::Zero();  ///< slip velocity of 1 relative to 2 [m/s] (H3)
+  Eigen::Vector3d F_T = Eigen::Vector3d::Zero();   ///< friction force on contour 1 [N]  (H4)
+  Eigen::Vector3d p1 = Eigen::Vector3d::Zero();    ///< contact point on contour 1 [m]
+  Eigen::Vector3d p2 = Eigen::Vector3d::Zero();    ///< contact point on contour 2 [m]
+  bool closed = false;                             ///< delta > 0
 };
 
 /// (H1)-(H4) on plain inputs: the force law for a given gap g_N [m], normal relative velocity
@@ -116,7 +116,8 @@ const HuntCrossleyContact* find_hunt_crossley_contact(const Model& model, const 
 
 /// State of the Hunt-Crossley contact named `name` (see HuntCrossleyContact::state). Throws
 /// std::invalid_argument if the model has no such contact.
-HuntCrossleyState hunt_crossley_state(const Model& model, const Data& data, const std::string& name);
+HuntCrossleyState hunt_crossley_state(const Model& model, const Data& data,
+                                      const std::string& name);
 
 /// Damping alpha [s/m] that gives the restitution e at the impact velocity v_in [m/s] in Hunt &
 /// Crossley's approximation, alpha = (1 - e) / v_in (accurate for e near 1). Throws

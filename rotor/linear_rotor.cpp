@@ -66,20 +66,27 @@ void project_all(const RotorMatrices& m, LinearRotor& r) {
 CoordinateKind group_of(int dof) {
   switch (static_cast<NodeDof>(dof % kNodeDofs)) {
     case NodeDof::kUx:
-    case NodeDof::kBetaY: return CoordinateKind::kBendingX;
+    case NodeDof::kBetaY:
+      return CoordinateKind::kBendingX;
     case NodeDof::kUy:
-    case NodeDof::kBetaX: return CoordinateKind::kBendingY;
-    case NodeDof::kPhi: return CoordinateKind::kTorsion;
+    case NodeDof::kBetaX:
+      return CoordinateKind::kBendingY;
+    case NodeDof::kPhi:
+      return CoordinateKind::kTorsion;
   }
   return CoordinateKind::kTorsion;
 }
 
 const char* group_name(CoordinateKind kind) {
   switch (kind) {
-    case CoordinateKind::kBendingX: return "x-plane bending";
-    case CoordinateKind::kBendingY: return "y-plane bending";
-    case CoordinateKind::kTorsion: return "torsion";
-    case CoordinateKind::kPhysical: return "physical";
+    case CoordinateKind::kBendingX:
+      return "x-plane bending";
+    case CoordinateKind::kBendingY:
+      return "y-plane bending";
+    case CoordinateKind::kTorsion:
+      return "torsion";
+    case CoordinateKind::kPhysical:
+      return "physical";
   }
   return "?";
 }
@@ -152,7 +159,8 @@ LinearRotor craig_bampton(const Rotor& rotor, const CraigBamptonOptions& o) {
       s << who << ": boundary node " << node << " listed twice";
       throw std::invalid_argument(s.str());
     }
-    for (int k = 0; k < kNodeDofs; ++k) boundary[static_cast<std::size_t>(kNodeDofs * node + k)] = true;
+    for (int k = 0; k < kNodeDofs; ++k)
+      boundary[static_cast<std::size_t>(kNodeDofs * node + k)] = true;
   }
   // Boundary DOFs in node order, interior DOFs in node order (free DOFs only).
   std::vector<int> B, I;
@@ -206,8 +214,8 @@ LinearRotor craig_bampton(const Rotor& rotor, const CraigBamptonOptions& o) {
       }
     if (static_cast<int>(local.size()) < wanted) {
       std::ostringstream s;
-      s << who << ": asked for " << wanted << " " << group_name(g)
-        << " modes, the interior has " << local.size() << " DOFs of that group";
+      s << who << ": asked for " << wanted << " " << group_name(g) << " modes, the interior has "
+        << local.size() << " DOFs of that group";
       throw std::invalid_argument(s.str());
     }
     const MatrixXd Mg = block(m.M, global, global);
@@ -215,8 +223,8 @@ LinearRotor craig_bampton(const Rotor& rotor, const CraigBamptonOptions& o) {
     Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(0.5 * (Kg + Kg.transpose()), Mg);
     if (es.info() != Eigen::Success)
       throw std::runtime_error(std::string(who) +
-                               ": interior mass matrix is not positive definite (" +
-                               group_name(g) + ")");
+                               ": interior mass matrix is not positive definite (" + group_name(g) +
+                               ")");
     for (int j = 0; j < wanted; ++j) {
       Column c;
       c.phi = VectorXd::Zero(n_I);

@@ -7,7 +7,8 @@
 //        boundary B (every free DOF of the chosen nodes: contact, load and sensor nodes) and
 //        interior I;
 //          q_I = Psi q_B + Phi eta,   Psi = -K_II^-1 K_IB          (static constraint modes)
-//          K_II,g phi = w^2 M_II,g phi,  phi^T M_II,g phi = 1      (fixed-interface modes, per group
+//          K_II,g phi = w^2 M_II,g phi,  phi^T M_II,g phi = 1      (fixed-interface modes, per
+//          group
 //                                                                   g: x-plane, y-plane, torsion)
 //          x = (q_B, eta),  T = [E 0; Psi Phi],  X_r = T^T X T  for X in {M, K, D, G, K_c, N_B}
 //        so that K_r = blockdiag(K_BB + K_BI Psi, diag(w^2)) (symmetric K), M_r(eta, eta) = E.

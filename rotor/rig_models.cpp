@@ -34,13 +34,13 @@ TimeFunction constant_speed(double Omega) {
   return f;
 }
 
-RigModel rig_model(const RigData& rig, const RigModelOptions& o) {
+RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) {
   require(o.clearance > 0.0 && std::isfinite(o.clearance), "ring clearance must be > 0 m",
           o.clearance, "m");
   require(o.k_drive >= 0.0 && std::isfinite(o.k_drive), "drive coupling c_K must be >= 0 N m/rad",
           o.k_drive, "N m/rad");
-  require(o.d_drive >= 0.0 && std::isfinite(o.d_drive),
-          "drive coupling d_K must be >= 0 N m s/rad", o.d_drive, "N m s/rad");
+  require(o.d_drive >= 0.0 && std::isfinite(o.d_drive), "drive coupling d_K must be >= 0 N m s/rad",
+          o.d_drive, "N m s/rad");
   require(o.load >= 0.0 && std::isfinite(o.load), "exciter amplitude must be >= 0 N", o.load, "N");
   require(o.unbalance >= 0.0 && std::isfinite(o.unbalance), "unbalance must be >= 0 kg m",
           o.unbalance, "kg m");
@@ -51,15 +51,14 @@ RigModel rig_model(const RigData& rig, const RigModelOptions& o) {
   RotorDefinition def = rig_definition(rig);
   const std::vector<double> z = node_positions(def.sections);
   const int drive_node = node_at(z, rig.z_bearing_drive, 1e-6);
-  for (Bearing& b : def.bearings)
-    if (b.node == drive_node) {
-      b.k_phi = o.k_drive;
-      b.d_phi = o.d_drive;
+  for (Bearing& bearing : def.bearings)
+    if (bearing.node == drive_node) {
+      bearing.k_phi = o.k_drive;
+      bearing.d_phi = o.d_drive;
     }
   r.rotor = build_rotor(def);
   r.nodes = rig_nodes(rig, r.rotor);
 
-  ModelBuilder b;
   b.options() = o.options;
   if (o.cb_bending > 0) {
     CraigBamptonOptions cb;
@@ -88,11 +87,21 @@ RigModel rig_model(const RigData& rig, const RigModelOptions& o) {
                   step_at(o.unbalance_on));
   b.set_description("rig rotor (rotor/rig_models.h): shaft " +
                     std::to_string(rig.shaft_diameter * 1e3) + " mm");
+  return r;
+}
+
+RigModel rig_model(const RigData& rig, const RigModelOptions& options) {
+  ModelBuilder b;
+  RigModel r = add_rig(b, rig, options);
   r.model = b.build();
   return r;
 }
 
-RigModel rig12_model(const RigModelOptions& options) { return rig_model(rig_12mm_shaft(), options); }
-RigModel rig40_model(const RigModelOptions& options) { return rig_model(rig_40mm_shaft(), options); }
+RigModel rig12_model(const RigModelOptions& options) {
+  return rig_model(rig_12mm_shaft(), options);
+}
+RigModel rig40_model(const RigModelOptions& options) {
+  return rig_model(rig_40mm_shaft(), options);
+}
 
 }  // namespace rubsim::rotor

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "engine/model.h"
+#include "engine/model_builder.h"
 #include "engine/time_function.h"
 #include "rotor/rigs.h"
 #include "rotor/rotor_element.h"
@@ -25,42 +26,47 @@ TimeFunction constant_speed(double Omega);
 
 /// Options of the rig scenarios. Defaults: 500 rpm, fixed ring, no excitation.
 struct RigModelOptions {
-  Options options;                          ///< engine options (dt = 1e-4 s, t_end, solver, output)
+  Options options;  ///< engine options (dt = 1e-4 s, t_end, solver, output)
   TimeFunction Omega = constant_speed(rpm(500.0));  ///< spin speed profile [rad/s]
-  bool ring = true;                         ///< add the auxiliary-bearing ring and the rub contact
-  double clearance = 0.3e-3;                ///< radial gap ring - disk [m] [T 3.1]
-  double mu = 0.2;                          ///< Coulomb coefficient ring - disk [-] (chosen, dry steel)
-  double e = 0.0;                           ///< Newton restitution [-] (chosen)
+  bool ring = true;           ///< add the auxiliary-bearing ring and the rub contact
+  double clearance = 0.3e-3;  ///< radial gap ring - disk [m] [T 3.1]
+  double mu = 0.2;            ///< Coulomb coefficient ring - disk [-] (chosen, dry steel)
+  double e = 0.0;             ///< Newton restitution [-] (chosen)
   FrictionKind friction = FrictionKind::kPlanar;  ///< circumferential friction (planar) or + axial
-  double load = 0.0;                        ///< exciter amplitude F [N] at the magnetic-bearing disk
-                                            ///< (12 mm rig: up to 55 N, 40 mm: 500 N [T 3.1.3, 3.2.2])
-  double load_on = 1.0;                     ///< exciter switch-on time [s] ([T 4]: 1.0 s)
-  double load_phase = 0.0;                  ///< [rad]
-  double load_order = 1.0;                  ///< Phi = order gamma + phase (1: synchronous)
-  double unbalance = 0.0;                   ///< sudden unbalance m e [kg m] at the big disk
-  double unbalance_on = 1.0;                ///< its switch-on time [s]
-  double k_drive = 5000.0;                  ///< drive coupling stiffness c_K [N m/rad] (chosen)
-  double d_drive = 2.0;                     ///< drive coupling damping d_K [N m s/rad] (chosen)
-  int cb_bending = 0;                       ///< > 0: Craig-Bampton model with this many
-                                            ///< fixed-interface modes per plane; 0: full FE
-  int cb_torsion = 2;                       ///< fixed-interface torsion modes of the CB model
+  double load = 0.0;          ///< exciter amplitude F [N] at the magnetic-bearing disk
+                              ///< (12 mm rig: up to 55 N, 40 mm: 500 N [T 3.1.3, 3.2.2])
+  double load_on = 1.0;       ///< exciter switch-on time [s] ([T 4]: 1.0 s)
+  double load_phase = 0.0;    ///< [rad]
+  double load_order = 1.0;    ///< Phi = order gamma + phase (1: synchronous)
+  double unbalance = 0.0;     ///< sudden unbalance m e [kg m] at the big disk
+  double unbalance_on = 1.0;  ///< its switch-on time [s]
+  double k_drive = 5000.0;    ///< drive coupling stiffness c_K [N m/rad] (chosen)
+  double d_drive = 2.0;       ///< drive coupling damping d_K [N m s/rad] (chosen)
+  int cb_bending = 0;         ///< > 0: Craig-Bampton model with this many
+                              ///< fixed-interface modes per plane; 0: full FE
+  int cb_torsion = 2;         ///< fixed-interface torsion modes of the CB model
 };
 
 /// A rig scenario and the indices to read it.
 struct RigModel {
-  Model model;
-  Rotor rotor;                  ///< the FE rotor (with the drive coupling as a torsion bearing)
+  Model model;  ///< empty after add_rig (the builder holds the elements)
+  Rotor rotor;  ///< the FE rotor (with the drive coupling as a torsion bearing)
   RigNodes nodes;
-  RotorHandle handle;           ///< body "rotor", node frames, coordinates
-  int ring_frame = -1;          ///< ground frame of the ring, -1 without ring
-  int contact = -1;             ///< the rub contact, -1 without ring
-  double disk_radius = 0.0;     ///< auxiliary-bearing disk radius [m]
-  double ring_radius = 0.0;     ///< ring inner radius [m]
+  RotorHandle handle;        ///< body "rotor", node frames, coordinates
+  int ring_frame = -1;       ///< ground frame of the ring, -1 without ring
+  int contact = -1;          ///< the rub contact, -1 without ring
+  double disk_radius = 0.0;  ///< auxiliary-bearing disk radius [m]
+  double ring_radius = 0.0;  ///< ring inner radius [m]
 };
 
-/// Builds the scenario for a rig rotor. The drive coupling is a torsion spring-damper (Bearing
-/// k_phi, d_phi) at the drive-end bearing node to the motor, which follows Omega(t) exactly (an
-/// ideal speed loop). Throws std::invalid_argument / ModelError naming the quantity.
+/// Adds the scenario of a rig rotor to a builder (and sets its options), so that callers can add
+/// their own elements (loads on node frames, sensors, controllers) before build(); `model` of the
+/// result stays empty. The drive coupling is a torsion spring-damper (Bearing k_phi, d_phi) at
+/// the drive-end bearing node to the motor, which follows Omega(t) exactly (an ideal speed loop).
+/// Throws std::invalid_argument naming the quantity.
+RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& options);
+
+/// add_rig and build(). Throws std::invalid_argument / ModelError naming the quantity.
 RigModel rig_model(const RigData& rig, const RigModelOptions& options);
 
 /// [T appendix C] "12 mm shaft" (rig_12mm_shaft()).

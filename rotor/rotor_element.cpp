@@ -30,8 +30,8 @@ void check_node(const RotorHandle& rotor, int node) {
   }
 }
 
-RotorSpinForce::Term make_term(const RotorHandle& rotor, int node, bool unbalance,
-                               double amplitude, double phase, double order) {
+RotorSpinForce::Term make_term(const RotorHandle& rotor, int node, bool unbalance, double amplitude,
+                               double phase, double order) {
   RotorSpinForce::Term term;
   term.unbalance = unbalance;
   term.amplitude = amplitude;
@@ -118,10 +118,10 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
   h.name = name;
   h.linear = linear;
   const int n_x = linear.n_x();
-  const Eigen::VectorXd x0 = options.q0.size() ? to_coordinates(rotor, linear, options.q0)
-                                               : Eigen::VectorXd::Zero(n_x);
-  const Eigen::VectorXd v0 = options.u0.size() ? to_coordinates(rotor, linear, options.u0)
-                                               : Eigen::VectorXd::Zero(n_x);
+  const Eigen::VectorXd x0 =
+      options.q0.size() ? to_coordinates(rotor, linear, options.q0) : Eigen::VectorXd::Zero(n_x);
+  const Eigen::VectorXd v0 =
+      options.u0.size() ? to_coordinates(rotor, linear, options.u0) : Eigen::VectorXd::Zero(n_x);
   // Constant gravity load T^T M g on the node translations.
   Eigen::VectorXd g_nodes = Eigen::VectorXd::Zero(rotor.n_dofs);
   for (int n = 0; n < rotor.n_nodes; ++n) {
@@ -136,15 +136,24 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
 
   // Node frames on the physical nodes.
   h.node_frame.assign(static_cast<std::size_t>(rotor.n_nodes), -1);
+  std::vector<bool> wanted(static_cast<std::size_t>(rotor.n_nodes), options.frame_nodes.empty());
+  for (int n : options.frame_nodes) {
+    if (n < 0 || n >= rotor.n_nodes || !linear.node_is_physical(n))
+      fail(name, "frame node " + std::to_string(n) +
+                     " is not a physical node of the coordinates (nodes 0.." +
+                     std::to_string(rotor.n_nodes - 1) + ")");
+    wanted[static_cast<std::size_t>(n)] = true;
+  }
   auto coordinate = [&](int node, NodeDof d) {
     return linear.coordinate_of[static_cast<std::size_t>(dof_index(node, d))];
   };
   for (int n = 0; n < rotor.n_nodes; ++n) {
-    if (!linear.node_is_physical(n)) continue;
+    if (!wanted[static_cast<std::size_t>(n)] || !linear.node_is_physical(n)) continue;
     const std::array<int, 3> translation{
         {coordinate(n, NodeDof::kUx), coordinate(n, NodeDof::kUy), -1}};
     const std::array<int, 3> rotation{{coordinate(n, NodeDof::kBetaX),
-                                       coordinate(n, NodeDof::kBetaY), coordinate(n, NodeDof::kPhi)}};
+                                       coordinate(n, NodeDof::kBetaY),
+                                       coordinate(n, NodeDof::kPhi)}};
     h.node_frame[static_cast<std::size_t>(n)] =
         b.add_node_frame(name + "/node" + std::to_string(n), h.body,
                          Eigen::Vector3d(0.0, 0.0, rotor.z[static_cast<std::size_t>(n)]),
@@ -158,9 +167,8 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
       if (d.m * d.eccentricity > 0.0)
         terms.push_back(make_term(h, d.node, true, d.m * d.eccentricity, d.phase, 1.0));
     if (!terms.empty())
-      b.add_force_element(std::make_shared<RotorSpinForce>(name + "/unbalance", h.body,
-                                                           std::move(terms),
-                                                           options.unbalance_shape));
+      b.add_force_element(std::make_shared<RotorSpinForce>(
+          name + "/unbalance", h.body, std::move(terms), options.unbalance_shape));
   }
   return h;
 }

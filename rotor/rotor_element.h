@@ -18,7 +18,8 @@
 // Spin-locked forcing (one ForceElement per call, allocation-free add_h), spin angle
 // gamma(t) = int_0^t Omega, Omega = Omega(t), Omega' = dOmega/dt of the body's spin:
 //   (U1, U2) unbalance m e at phase phi_0, Phi = gamma + phi_0                         [T 2.51]
-//       f_x = s(t) m e (Omega^2 cos Phi + Omega' sin Phi),  f_y = s(t) m e (Omega^2 sin Phi - Omega' cos Phi)
+//       f_x = s(t) m e (Omega^2 cos Phi + Omega' sin Phi),  f_y = s(t) m e (Omega^2 sin Phi -
+//       Omega' cos Phi)
 //   (U3) synchronous load of amplitude F and order k, Phi = k gamma + phi_0 (e.g. the
 //        magnetic-bearing exciter [T 4.1.1]): f = s(t) F (cos Phi, sin Phi)
 // with a switching shape s(t) (TimeFunction: constant, step at t0 for a sudden unbalance, pulse).
@@ -52,14 +53,18 @@ namespace rubsim::rotor {
 
 /// Options of add_rotor.
 struct RotorElementOptions {
-  std::vector<int> fixed_dofs;  ///< (full model only) DOFs held at zero, eliminated
-  Eigen::VectorXd q0;           ///< initial physical displacements, size n_dofs (empty: 0)
-                                ///< [m, rad]; projected M-orthogonally onto x (to_coordinates)
-  Eigen::VectorXd u0;           ///< initial physical velocities, size n_dofs (empty: 0)
-  bool disk_unbalance = true;   ///< add (U1, U2) for the disks with m e > 0
-  TimeFunction unbalance_shape; ///< s(t) of the disks' unbalance (default: constant 1)
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< [m/s^2]; constant f = T^T M g_nodes.
-                                ///< Default 0: x are deviations from the static equilibrium
+  std::vector<int> fixed_dofs;   ///< (full model only) DOFs held at zero, eliminated
+  Eigen::VectorXd q0;            ///< initial physical displacements, size n_dofs (empty: 0)
+                                 ///< [m, rad]; projected M-orthogonally onto x (to_coordinates)
+  Eigen::VectorXd u0;            ///< initial physical velocities, size n_dofs (empty: 0)
+  bool disk_unbalance = true;    ///< add (U1, U2) for the disks with m e > 0
+  TimeFunction unbalance_shape;  ///< s(t) of the disks' unbalance (default: constant 1)
+  Eigen::Vector3d gravity =
+      Eigen::Vector3d::Zero();   ///< [m/s^2]; constant f = T^T M g_nodes.
+                                 ///< Default 0: x are deviations from the static equilibrium
+  std::vector<int> frame_nodes;  ///< nodes that get a frame; empty: every physical node (the
+                                 ///< engine evaluates every frame in every step: long shafts
+                                 ///< run faster with only the frames they use)
 };
 
 /// What add_rotor created.
@@ -77,9 +82,9 @@ class RotorSpinForce : public ForceElement {
   /// One force term: unbalance (amplitude m e [kg m]) or synchronous load (amplitude F [N]).
   struct Term {
     bool unbalance = true;
-    double amplitude = 0.0;  ///< m e [kg m] (unbalance) or F [N] (load)
-    double phase = 0.0;      ///< phi_0 [rad]
-    double order = 1.0;      ///< k (load only): Phi = k gamma + phi_0
+    double amplitude = 0.0;                      ///< m e [kg m] (unbalance) or F [N] (load)
+    double phase = 0.0;                          ///< phi_0 [rad]
+    double order = 1.0;                          ///< k (load only): Phi = k gamma + phi_0
     std::vector<std::pair<int, double>> wx, wy;  ///< body-local coordinate and weight T(u_x, .)
   };
   RotorSpinForce(std::string name, int body, std::vector<Term> terms, TimeFunction shape);

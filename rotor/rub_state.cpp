@@ -24,7 +24,8 @@ std::string num(double x) {
 
 void check_size(const char* name, size_t size, size_t n) {
   if (size != n)
-    fail(std::string(name) + " has " + std::to_string(size) + " samples, t has " + std::to_string(n));
+    fail(std::string(name) + " has " + std::to_string(size) + " samples, t has " +
+         std::to_string(n));
 }
 
 void check_finite(const char* name, const std::vector<double>& v) {
@@ -48,7 +49,8 @@ std::vector<double> phase_angle(const std::vector<double>& x, const std::vector<
   return psi;
 }
 
-std::vector<double> unwrapped_phase_angle(const std::vector<double>& x, const std::vector<double>& y) {
+std::vector<double> unwrapped_phase_angle(const std::vector<double>& x,
+                                          const std::vector<double>& y) {
   std::vector<double> psi = phase_angle(x, y);
   for (size_t k = 1; k < psi.size(); ++k) psi[k] = psi[k - 1] + wrap(psi[k] - psi[k - 1]);  // (RS1)
   return psi;
@@ -67,14 +69,15 @@ int severity(RubState state) {
 
 RubState classify_revolution(double contact_fraction, int impacts, double whirl_ratio,
                              const RubStateOptions& o) {
-  if (contact_fraction <= o.no_contact_fraction && impacts == 0) return RubState::kNoContact;  // (RS5)
+  if (contact_fraction <= o.no_contact_fraction && impacts == 0)
+    return RubState::kNoContact;  // (RS5)
   if (contact_fraction >= o.backward_fraction && whirl_ratio <= -o.backward_ratio)
-    return RubState::kBackwardWhirl;                                                      // (RS6)
+    return RubState::kBackwardWhirl;  // (RS6)
   if (contact_fraction >= o.permanent_fraction &&
       std::abs(whirl_ratio - 1.0) <= o.synchronous_tolerance)
-    return RubState::kFullAnnularRub;                                                     // (RS7)
-  if (contact_fraction < o.permanent_fraction) return RubState::kPartialRub;              // (RS8)
-  return RubState::kUnclassified;                                                         // (RS9)
+    return RubState::kFullAnnularRub;                                         // (RS7)
+  if (contact_fraction < o.permanent_fraction) return RubState::kPartialRub;  // (RS8)
+  return RubState::kUnclassified;                                             // (RS9)
 }
 
 RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
@@ -85,7 +88,8 @@ RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
   check_size("y", h.y.size(), n);
   if (!h.contact.empty()) check_size("contact", h.contact.size(), n);
   if (!h.la_N.empty()) check_size("la_N", h.la_N.size(), n);
-  if (h.contact.empty() && h.la_N.empty()) fail("neither contact flags nor normal forces la_N given");
+  if (h.contact.empty() && h.la_N.empty())
+    fail("neither contact flags nor normal forces la_N given");
   if (h.gamma.empty()) {
     if (h.Omega.empty()) fail("neither the spin angle gamma nor the spin speed Omega given");
     check_size("Omega", h.Omega.size(), n);
@@ -104,7 +108,8 @@ RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
            num(h.t[k - 1]) + " s");
   for (size_t k = 0; k < h.la_N.size(); ++k)
     if (h.la_N[k] < 0.0)
-      fail("normal force la_N[" + std::to_string(k) + "] must be >= 0 N, got " + num(h.la_N[k]) + " N");
+      fail("normal force la_N[" + std::to_string(k) + "] must be >= 0 N, got " + num(h.la_N[k]) +
+           " N");
   if (!(h.delta0 > 0.0) || !std::isfinite(h.delta0))
     fail("clearance delta0 must be > 0 m, got " + num(h.delta0) + " m");
   if (o.min_samples_per_revolution < 2)

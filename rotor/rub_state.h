@@ -12,9 +12,9 @@
 //         unwrapped: psi_k = psi_{k-1} + wrap(atan2(y_k, x_k) - psi_{k-1}), |steps| < pi
 //   (RS2) spin angle from the speed when no angle is given (trapezoidal rule):
 //         gamma_0 = 0,  gamma_k = gamma_{k-1} + (Omega_{k-1} + Omega_k) (t_k - t_{k-1}) / 2
-//   (RS3) revolutions: sample k lies in revolution j = floor(|gamma_k - gamma_0| / 2 pi); revolution
-//         j spans samples [a_j, a_{j+1}), and sample a_{j+1} closes it (incomplete last
-//         revolutions are not classified). Sample k stands for the interval [t_k, t_{k+1}).
+//   (RS3) revolutions: sample k lies in revolution j = floor(|gamma_k - gamma_0| / 2 pi);
+//         revolution j spans samples [a_j, a_{j+1}), and sample a_{j+1} closes it (incomplete
+//         last revolutions are not classified). Sample k stands for the interval [t_k, t_{k+1}).
 //   (RS4) per revolution, T_j = t(a_{j+1}) - t(a_j):
 //         contact time fraction  f_c = sum_{k in j, c_k} (t_{k+1} - t_k) / T_j
 //         impacts                n_i = #{k in j, k > 0 : c_{k-1} = 0, c_k = 1}
@@ -53,14 +53,14 @@ enum class WhirlDirection { kNone, kForward, kBackward };
 
 /// Sampled histories, all of size n >= 2 unless said otherwise.
 struct RubHistory {
-  std::vector<double> t;                ///< sample times [s], strictly increasing
-  std::vector<double> x, y;             ///< rotor centre relative to the ring centre [m]
-  std::vector<double> gamma;            ///< spin angle [rad], monotonic; empty: from Omega (RS2)
-  std::vector<double> Omega;            ///< spin speed [rad/s]; used only when gamma is empty
-  std::vector<unsigned char> contact;   ///< contact closed at sample k; empty: la_N,k > threshold
-  std::vector<double> la_N;             ///< normal contact force [N] (a force, not an impulse),
-                                        ///< >= 0; empty: no force record (forces reported as 0)
-  double delta0 = 0.0;                  ///< radial clearance [m], > 0 (normalises the radii)
+  std::vector<double> t;               ///< sample times [s], strictly increasing
+  std::vector<double> x, y;            ///< rotor centre relative to the ring centre [m]
+  std::vector<double> gamma;           ///< spin angle [rad], monotonic; empty: from Omega (RS2)
+  std::vector<double> Omega;           ///< spin speed [rad/s]; used only when gamma is empty
+  std::vector<unsigned char> contact;  ///< contact closed at sample k; empty: la_N,k > threshold
+  std::vector<double> la_N;            ///< normal contact force [N] (a force, not an impulse),
+                                       ///< >= 0; empty: no force record (forces reported as 0)
+  double delta0 = 0.0;                 ///< radial clearance [m], > 0 (normalises the radii)
 };
 
 /// Thresholds of (RS5)-(RS9), each with its reason.
@@ -94,22 +94,22 @@ struct RubStateOptions {
 
 /// Figures of one complete revolution (RS4) and its state.
 struct RevolutionStats {
-  int index = 0;                 ///< revolution number, 0 from the first sample
-  int first_sample = 0;          ///< a_j
-  int end_sample = 0;            ///< a_{j+1} (closes the revolution, belongs to the next)
-  double t_begin = 0.0, t_end = 0.0;   ///< [s]
-  double contact_fraction = 0.0; ///< f_c [-]
-  int impacts = 0;               ///< open -> closed transitions
-  double whirl_angle = 0.0;      ///< psi change over the revolution [rad]
-  double spin_angle = 0.0;       ///< gamma change over the revolution [rad] (about +-2 pi)
-  double whirl_ratio = 0.0;      ///< r_w [-], > 0 forward
+  int index = 0;                      ///< revolution number, 0 from the first sample
+  int first_sample = 0;               ///< a_j
+  int end_sample = 0;                 ///< a_{j+1} (closes the revolution, belongs to the next)
+  double t_begin = 0.0, t_end = 0.0;  ///< [s]
+  double contact_fraction = 0.0;      ///< f_c [-]
+  int impacts = 0;                    ///< open -> closed transitions
+  double whirl_angle = 0.0;           ///< psi change over the revolution [rad]
+  double spin_angle = 0.0;            ///< gamma change over the revolution [rad] (about +-2 pi)
+  double whirl_ratio = 0.0;           ///< r_w [-], > 0 forward
   WhirlDirection whirl = WhirlDirection::kNone;
-  double peak_force = 0.0;       ///< [N]
-  double mean_force = 0.0;       ///< time mean over the revolution [N]
+  double peak_force = 0.0;          ///< [N]
+  double mean_force = 0.0;          ///< time mean over the revolution [N]
   double mean_contact_force = 0.0;  ///< mean over the contact time [N] (0 without contact)
-  double max_radius = 0.0;       ///< max |(x, y)| [m]
-  double mean_radius = 0.0;      ///< time mean of |(x, y)| [m]
-  double max_radius_ratio = 0.0; ///< max_radius / delta0 [-]
+  double max_radius = 0.0;          ///< max |(x, y)| [m]
+  double mean_radius = 0.0;         ///< time mean of |(x, y)| [m]
+  double max_radius_ratio = 0.0;    ///< max_radius / delta0 [-]
   RubState state = RubState::kNoContact;
 };
 
@@ -121,9 +121,9 @@ struct RubSummary {
   RubState final_state = RubState::kUnclassified;
   double contact_fraction = 0.0;  ///< over the classified revolutions [-]
   int impacts = 0;
-  double peak_force = 0.0;        ///< [N]
-  double mean_force = 0.0;        ///< time mean over the classified revolutions [N]
-  double max_radius = 0.0;        ///< [m]
+  double peak_force = 0.0;  ///< [N]
+  double mean_force = 0.0;  ///< time mean over the classified revolutions [N]
+  double max_radius = 0.0;  ///< [m]
   double min_whirl_ratio = 0.0, max_whirl_ratio = 0.0;  ///< range of r_w over the revolutions [-]
 };
 
@@ -138,7 +138,8 @@ struct RubClassification {
 /// (RS1) phase angle of the rotor centre, wrapped to (-pi, pi] and unwrapped. Throws
 /// std::invalid_argument if the sizes differ.
 std::vector<double> phase_angle(const std::vector<double>& x, const std::vector<double>& y);
-std::vector<double> unwrapped_phase_angle(const std::vector<double>& x, const std::vector<double>& y);
+std::vector<double> unwrapped_phase_angle(const std::vector<double>& x,
+                                          const std::vector<double>& y);
 
 /// (RS5)-(RS9) the state of one revolution from its figures.
 RubState classify_revolution(double contact_fraction, int impacts, double whirl_ratio,

@@ -2,6 +2,8 @@
 rubsim_add_test(test_contacts_prox
   SOURCES test_prox.cpp test_prox_solver.cpp test_fclib.cpp
   LIBS rubsim_contact_kernels)
+# The semi-smooth Newton solver (contacts/newton_solver.h).
+rubsim_add_test(test_contacts_newton SOURCES test_newton.cpp LIBS rubsim_contact_kernels)
 
 # The no-allocation check needs the kernels themselves compiled with EIGEN_RUNTIME_NO_MALLOC
 # (Eigen's check is inline code in the caller), so this test builds its own copy of the kernel

@@ -31,9 +31,9 @@ Options midpoint(double dt) {
 }
 
 struct Impact {
-  double e = 0.0;          ///< measured restitution v_out / v_in
-  double max_delta = 0.0;  ///< [m]
-  double max_F_N = 0.0;    ///< [N]
+  double e = 0.0;                 ///< measured restitution v_out / v_in
+  double max_delta = 0.0;         ///< [m]
+  double max_F_N = 0.0;           ///< [N]
   double min_F_N_closed = 1e300;  ///< smallest force while closed [N] (>= 0: no adhesion)
 };
 
@@ -122,12 +122,24 @@ TEST_CASE("Hunt-Crossley element: parameters are validated with the element's na
     }
   };
   const auto K = ContactKind::kCircleInCircle;
-  throws_with("c_c", [&] { add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 0.0, 0.1, 0.1, 1e-3); });
-  throws_with("alpha", [&] { add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, -1.0, 0.1, 1e-3); });
-  throws_with("mu", [&] { add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, 0.1, -0.1, 1e-3); });
-  throws_with("v_eps", [&] { add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 0.0); });
-  throws_with("clearance", [&] { add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.05}, n, 1e9, 0.1, 0.1, 1e-3); });
-  throws_with("same frame", [&] { add_hunt_crossley_contact(b, "rub", K, ring, ring, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 1e-3); });
+  throws_with("c_c", [&] {
+    add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 0.0, 0.1, 0.1, 1e-3);
+  });
+  throws_with("alpha", [&] {
+    add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, -1.0, 0.1, 1e-3);
+  });
+  throws_with("mu", [&] {
+    add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, 0.1, -0.1, 1e-3);
+  });
+  throws_with("v_eps", [&] {
+    add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 0.0);
+  });
+  throws_with("clearance", [&] {
+    add_hunt_crossley_contact(b, "rub", K, f_disk, ring, {0.05, 0.05}, n, 1e9, 0.1, 0.1, 1e-3);
+  });
+  throws_with("same frame", [&] {
+    add_hunt_crossley_contact(b, "rub", K, ring, ring, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 1e-3);
+  });
   throws_with("normal", [&] {
     add_hunt_crossley_contact(b, "rub", ContactKind::kSpherePlane, f_disk, ring, {0.05, 0.0},
                               Eigen::Vector3d::Zero(), 1e9, 0.1, 0.1, 1e-3);
@@ -171,8 +183,8 @@ TEST_CASE("Hunt-Crossley resting ball: static penetration (m g / c_c)^(2/3)",
   const double m = 2.0, R = 0.05, c_c = 1e8, alpha = 50.0;
   const double delta_s = std::pow(m * test::kG / c_c, 2.0 / 3.0);
   // Released touching, at rest; the contact damping settles the bounce.
-  const Model model = test::hc_ball(m, R, 0.0, 0.0, 0.0, test::kG, c_c, alpha, 0.3, 1e-3,
-                                    midpoint(1e-5));
+  const Model model =
+      test::hc_ball(m, R, 0.0, 0.0, 0.0, test::kG, c_c, alpha, 0.3, 1e-3, midpoint(1e-5));
   Data data = make_data(model);
   for (int k = 0; k < 20000; ++k) step(model, data);
   const HuntCrossleyState s = hunt_crossley_state(model, data, "ball-plane");
@@ -187,7 +199,8 @@ TEST_CASE("smoothed Coulomb: mu F_N while sliding, proportional to the slip belo
   const double g = test::kG;
   const double delta_s = std::pow(m * g / c_c, 2.0 / 3.0);
   // Block on a point contact, started at its static penetration and sliding at v0.
-  const Model model = test::hc_point_block(m, -delta_s, v0, 0.0, g, c_c, 20.0, mu, v_eps, midpoint(dt));
+  const Model model =
+      test::hc_point_block(m, -delta_s, v0, 0.0, g, c_c, 20.0, mu, v_eps, midpoint(dt));
   Data data = make_data(model);
   const HuntCrossleyContact* contact = find_hunt_crossley_contact(model, "block-plane");
   REQUIRE(contact != nullptr);
@@ -199,11 +212,13 @@ TEST_CASE("smoothed Coulomb: mu F_N while sliding, proportional to the slip belo
     const double slip = s.gd_T.norm();
     if (slip > v_eps) {
       ++sliding_steps;
-      max_sliding_error = std::max(max_sliding_error, std::abs(s.F_T.norm() - mu * s.F_N) / (mu * s.F_N));
+      max_sliding_error =
+          std::max(max_sliding_error, std::abs(s.F_T.norm() - mu * s.F_N) / (mu * s.F_N));
       if (!(s.F_T.dot(s.gd_T) < 0.0)) ++aiding_steps;
     } else if (slip > 0.0) {
       ++creep_steps;
-      max_creep_error = std::max(max_creep_error, (s.F_T + mu * s.F_N * s.gd_T / v_eps).norm() / (mu * s.F_N));
+      max_creep_error =
+          std::max(max_creep_error, (s.F_T + mu * s.F_N * s.gd_T / v_eps).norm() / (mu * s.F_N));
     }
     step(model, data);
     min_v = std::min(min_v, data.u(0));
@@ -220,7 +235,8 @@ TEST_CASE("smoothed Coulomb: mu F_N while sliding, proportional to the slip belo
   // Sliding distance: (v0^2 - v_eps^2) / (2 mu g) at constant deceleration down to v_eps, then
   // the exponential creep v_eps e^(-t / tau), tau = v_eps / (mu g), adds v_eps tau:
   //   x_stop = (v0^2 + v_eps^2) / (2 mu g)   (the regularisation's share here: 1e-6 of x_stop)
-  CHECK(data.q(0) == Approx((v0 * v0 + v_eps * v_eps) / (2 * mu * g)).epsilon(tol::kRegularisedSlideDistance));
+  CHECK(data.q(0) ==
+        Approx((v0 * v0 + v_eps * v_eps) / (2 * mu * g)).epsilon(tol::kRegularisedSlideDistance));
 }
 
 TEST_CASE("Hunt-Crossley ring contact: friction moments from the lever arms [T 2.78]",
@@ -232,7 +248,8 @@ TEST_CASE("Hunt-Crossley ring contact: friction moments from the lever arms [T 2
     b.add_planar_body("disk", 1.0, 1e-3, {R_r - R_d + delta, 0.0, 0.0}, {0.0, 0.0, omega_d});
     b.add_planar_body("ring", 5.0, 1e-2, {0.0, 0.0, 0.0}, {0.0, 0.0, omega_r});
     add_hunt_crossley_contact(b, "rub", ContactKind::kCircleInCircle, b.find_frame("disk"),
-                              b.find_frame("ring"), {R_d, R_r}, Eigen::Vector3d::UnitZ(), c_c, 0.0, mu, v_eps);
+                              b.find_frame("ring"), {R_d, R_r}, Eigen::Vector3d::UnitZ(), c_c, 0.0,
+                              mu, v_eps);
     const Model model = b.build();
     Data data = make_data(model);
     evaluate_frames(model, data);
@@ -242,12 +259,12 @@ TEST_CASE("Hunt-Crossley ring contact: friction moments from the lever arms [T 2
   const double F_N = c_c * std::pow(delta, 1.5);
   // Spinning disk, ring at rest: slip +R_d omega_d along +y; friction -mu F_N on the disk.
   const Eigen::VectorXd h = h_of(100.0, 0.0);
-  CHECK(h(0) == Approx(-F_N).epsilon(tol::kRegularisedLaw));               // normal, inward
-  CHECK(h(1) == Approx(-mu * F_N).epsilon(tol::kRegularisedLaw));          // friction on the disk
-  CHECK(h(2) == Approx(-R_d * mu * F_N).epsilon(tol::kRegularisedLaw));    // brakes the spin
-  CHECK(h(3) == Approx(F_N).epsilon(tol::kRegularisedLaw));                // actio = reactio
+  CHECK(h(0) == Approx(-F_N).epsilon(tol::kRegularisedLaw));             // normal, inward
+  CHECK(h(1) == Approx(-mu * F_N).epsilon(tol::kRegularisedLaw));        // friction on the disk
+  CHECK(h(2) == Approx(-R_d * mu * F_N).epsilon(tol::kRegularisedLaw));  // brakes the spin
+  CHECK(h(3) == Approx(F_N).epsilon(tol::kRegularisedLaw));              // actio = reactio
   CHECK(h(4) == Approx(mu * F_N).epsilon(tol::kRegularisedLaw));
-  CHECK(h(5) == Approx(R_r * mu * F_N).epsilon(tol::kRegularisedLaw));     // (d_F / 2) |F_T|
+  CHECK(h(5) == Approx(R_r * mu * F_N).epsilon(tol::kRegularisedLaw));  // (d_F / 2) |F_T|
   // Ring surface moving with the rim (omega_r R_r = omega_d R_d): no slip, no friction.
   const Eigen::VectorXd h0 = h_of(100.0, 100.0 * R_d / R_r);
   CHECK(std::abs(h0(1)) <= tol::kRegularisedLaw * F_N);
@@ -265,12 +282,13 @@ TEST_CASE("set-valued and regularised contact agree: disk pressed into a ring by
     ModelBuilder b;
     b.options().dt = dt;
     if (regularised) b.options().integrator = IntegratorKind::kMoreauMidpoint;
-    b.add_planar_body("disk", m, 1e6, {c * std::cos(psi), c * std::sin(psi), 0.0}, {0.0, 0.0, omega});
+    b.add_planar_body("disk", m, 1e6, {c * std::cos(psi), c * std::sin(psi), 0.0},
+                      {0.0, 0.0, omega});
     const int ring = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
     const int disk = b.find_frame("disk");
     if (regularised)
-      add_hunt_crossley_contact(b, "rub", ContactKind::kCircleInCircle, disk, ring,
-                                {R_d, R_d + c}, Eigen::Vector3d::UnitZ(), 1e9, 10.0, mu, 1e-3);
+      add_hunt_crossley_contact(b, "rub", ContactKind::kCircleInCircle, disk, ring, {R_d, R_d + c},
+                                Eigen::Vector3d::UnitZ(), 1e9, 10.0, mu, 1e-3);
     else
       add_ring_contact(b, "rub", disk, ring, R_d, R_d + c, FrictionKind::kPlanar, mu, 0.0);
     add_force(b, "press", disk, {F, 0.0, 0.0});
@@ -281,8 +299,9 @@ TEST_CASE("set-valued and regularised contact agree: disk pressed into a ring by
   const Model ms = model_of(false, dt_s);
   Data ds = make_data(ms);
   for (int k = 0; k < 1000; ++k) step(ms, ds);
-  const ContactGeometry geo = circle_in_circle(ds.frames[0].r, R_d, Eigen::Vector3d::Zero(), R_d + c,
-                                               Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  const ContactGeometry geo =
+      circle_in_circle(ds.frames[0].r, R_d, Eigen::Vector3d::Zero(), R_d + c,
+                       Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   ContactGeometry tangents = geo;
   planar_tangents(Eigen::Vector3d::UnitZ(), tangents);
   const double N_set = ds.La(0) / dt_s;

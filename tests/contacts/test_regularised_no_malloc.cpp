@@ -22,9 +22,11 @@ extern "C" void* malloc(size_t size) {
 
 using namespace rubsim;
 
-TEST_CASE("no heap allocation inside a step with Hunt-Crossley contacts", "[contacts][regularised][alloc]") {
-  for (IntegratorKind integrator : {IntegratorKind::kMoreauJeanTheta, IntegratorKind::kMoreauMidpoint,
-                                    IntegratorKind::kHalfExplicit}) {
+TEST_CASE("no heap allocation inside a step with Hunt-Crossley contacts",
+          "[contacts][regularised][alloc]") {
+  for (IntegratorKind integrator :
+       {IntegratorKind::kMoreauJeanTheta, IntegratorKind::kMoreauMidpoint,
+        IntegratorKind::kHalfExplicit}) {
     CAPTURE(to_string(integrator));
     // A spinning disk sliding in a ring under a load, and a ball resting on a plane; a set-valued
     // sphere-plane contact beside them so that the engine's own contact path runs as well.
@@ -70,7 +72,7 @@ TEST_CASE("no heap allocation inside a step with Hunt-Crossley contacts", "[cont
     Eigen::internal::set_is_malloc_allowed(true);
     g_count_mallocs = false;
     CHECK(g_mallocs == 0);
-    CHECK(closed_rub > 2000);   // the contacts really carried load during the checked steps
+    CHECK(closed_rub > 2000);  // the contacts really carried load during the checked steps
     CHECK(closed_ball > 2000);
     CHECK(data.u.allFinite());
   }

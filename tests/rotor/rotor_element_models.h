@@ -51,7 +51,8 @@ inline RubModel rub_model(const rotor::Rotor& rotor, const rotor::LinearRotor& c
   RubModel m;
   m.rotor = rotor::add_rotor(b, "rotor", rotor, coordinates, rotor::constant_speed(Omega));
   m.disk_frame = rotor::node_frame(m.rotor, disk_node);
-  const int ring = b.add_frame("ring", -1, Eigen::Vector3d(0.0, 0.0, rotor.z[static_cast<size_t>(disk_node)]));
+  const int ring =
+      b.add_frame("ring", -1, Eigen::Vector3d(0.0, 0.0, rotor.z[static_cast<size_t>(disk_node)]));
   m.contact = add_ring_contact(b, "rub", m.disk_frame, ring, R, R + clearance,
                                FrictionKind::kPlanar, mu, e);
   add_force(b, "push", m.disk_frame, F0, Eigen::Vector3d::Zero(), push);

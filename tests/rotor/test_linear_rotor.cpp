@@ -1,10 +1,9 @@
 // Linear-body coordinates of a rotor (rotor/linear_rotor.h): the constrained full model, the
 // Craig-Bampton reduction (exact with every interior mode, its structure, frequencies and a
 // forced response below the cut-off), the free-interface modal coordinates, bad input.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
 
 #include "rotor/linear_rotor.h"
 #include "rotor/modal.h"
@@ -30,11 +29,11 @@ struct Rig12 {
   }
 };
 
-int interior_count(const rr::Rotor& rotor, const std::vector<int>& boundary, rr::NodeDof d) {
+// Nodes not in the boundary list.
+int interior_count(const rr::Rotor& rotor, const std::vector<int>& boundary) {
   int n = 0;
   for (int node = 0; node < rotor.n_nodes; ++node)
     if (std::find(boundary.begin(), boundary.end(), node) == boundary.end()) ++n;
-  (void)d;
   return n;
 }
 
@@ -67,7 +66,7 @@ TEST_CASE("linear rotor: Craig-Bampton with every interior mode is exact", "[rot
   const Rig12 r(0.05);
   rr::CraigBamptonOptions o;
   o.boundary_nodes = {r.nodes.magnetic_bearing_disk, r.nodes.auxiliary_bearing_disk};
-  const int n_i = interior_count(r.rotor, o.boundary_nodes, rr::NodeDof::kUx);
+  const int n_i = interior_count(r.rotor, o.boundary_nodes);
   o.n_bending = 2 * n_i;  // (u, beta) per interior node and plane
   o.n_torsion = n_i;
   const rr::LinearRotor cb = rr::craig_bampton(r.rotor, o);
@@ -154,10 +153,9 @@ TEST_CASE("linear rotor: Craig-Bampton agrees with the full model below the cut-
     double best = 1e300;
     for (double wc : bending_cb) best = std::abs(wc - w) < std::abs(best - w) ? wc : best;
     const double err = best / w - 1.0;
-    std::printf("CB 4+2: full %.6g Hz, reduced %.6g Hz, rel %.3g (cut-off %.6g Hz)\n",
-                w / (2 * rubsim::test::kPi), best / (2 * rubsim::test::kPi), err,
-                w_cut / (2 * rubsim::test::kPi));
-    CHECK(err >= -tol::kRotorReductionExact);  // Rayleigh-Ritz: reduced frequencies are upper bounds
+    CAPTURE(w, best, w_cut);
+    CHECK(err >=
+          -tol::kRotorReductionExact);  // Rayleigh-Ritz: reduced frequencies are upper bounds
     err_max = std::max(err_max, err);
     ++compared;
   }
@@ -177,11 +175,12 @@ TEST_CASE("linear rotor: Craig-Bampton agrees with the full model below the cut-
   const Eigen::VectorXcd Q_r = rr::harmonic_response(cb_u.matrices, Omega, Omega, F_r);
   const Eigen::VectorXcd Q_cb = cb_u.T.cast<std::complex<double>>() * Q_r;
   double q_err = 0.0;
-  for (int node : {r.nodes.auxiliary_bearing_disk, r.nodes.big_disk, r.nodes.magnetic_bearing_disk}) {
+  for (int node :
+       {r.nodes.auxiliary_bearing_disk, r.nodes.big_disk, r.nodes.magnetic_bearing_disk}) {
     const int i = rr::dof_index(node, rr::NodeDof::kUx);
     q_err = std::max(q_err, std::abs(Q_cb(i) - Q_full(i)) / std::abs(Q_full(i)));
   }
-  std::printf("CB 4+2: unbalance response error %.3g\n", q_err);
+  CAPTURE(q_err);
   CHECK(q_err <= tol::kRotorCraigBamptonFrequency);
 }
 
@@ -204,8 +203,8 @@ TEST_CASE("linear rotor: bad Craig-Bampton input is refused", "[rotor][linear][c
   const Rig12 r;
   rr::CraigBamptonOptions o;
   o.boundary_nodes = {r.rotor.n_nodes};
-  CHECK_THROWS_WITH(rr::craig_bampton(r.rotor, o), Catch::Contains("boundary node") &&
-                                                       Catch::Contains("does not exist"));
+  CHECK_THROWS_WITH(rr::craig_bampton(r.rotor, o),
+                    Catch::Contains("boundary node") && Catch::Contains("does not exist"));
   o.boundary_nodes = {2, 2};
   CHECK_THROWS_WITH(rr::craig_bampton(r.rotor, o), Catch::Contains("listed twice"));
   o.boundary_nodes = {2};

@@ -4,8 +4,6 @@
 // torque twists the torsion DOF against the spin: phi = -sign(Omega) mu N R C_phi quasi-statically.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "tests/rotor/rotor_element_models.h"
 #include "tests/support/tolerances.h"
@@ -15,7 +13,7 @@ namespace rr = rubsim::rotor;
 
 TEST_CASE("rotor element: auxiliary-bearing disk rubs on a fixed ring, friction twists phi",
           "[rotor][element][rub]") {
-  const rr::Rotor rotor = test::rig12_rotor(0.0, -1.0, std::atof(std::getenv("DD")));
+  const rr::Rotor rotor = test::rig12_rotor();
   const rr::RigNodes nodes = rr::rig_nodes(rr::rig_12mm_shaft(), rotor);
   const int aux = nodes.auxiliary_bearing_disk;
   const double R = 0.04, clearance = 0.3e-3, mu = 0.2;
@@ -27,7 +25,8 @@ TEST_CASE("rotor element: auxiliary-bearing disk rubs on a fixed ring, friction 
   const double F = 3.0 * clearance / c_x;
   unit.setZero();
   unit(phi) = 1.0;
-  const double C_phi = test::static_displacement(rotor, unit)(phi);  // torsional compliance [rad/(N m)]
+  const double C_phi =
+      test::static_displacement(rotor, unit)(phi);  // torsional compliance [rad/(N m)]
 
   Options o;
   o.dt = 1e-4;
@@ -42,20 +41,15 @@ TEST_CASE("rotor element: auxiliary-bearing disk rubs on a fixed ring, friction 
     long active = 0;
     double la_max = 0.0, slip_err = 0.0, N_sum = 0.0, phi_sum = 0.0;
     int n_avg = 0;
-    const double t_end = 0.6;
+    const double t_end = 1.0;
     while (data.t < t_end - 0.5 * o.dt) {
       step(m.model, data);
-      if (std::getenv("RUB_TRACE") && std::lround(data.t / o.dt) % 100 == 0)
-        std::printf("t %.3f N %.4g T %.4g phi %.6g x %.4g y %.4g\n", data.t, data.La(row) / o.dt,
-                    data.La(row + 1) / o.dt, rr::rotor_dof(m.model, data, m.rotor, phi),
-                    rr::rotor_dof(m.model, data, m.rotor, ux),
-                    rr::rotor_dof(m.model, data, m.rotor, ux + 1));
       if (!data.active[static_cast<size_t>(m.contact)]) continue;
       ++active;
       const double La_N = data.La(row), La_T = data.La(row + 1);
       la_max = std::max(la_max, La_N / o.dt);
       if (La_N > 1e-9) slip_err = std::max(slip_err, std::abs(std::abs(La_T) - mu * La_N) / La_N);
-      if (data.t > t_end - std::atof(std::getenv("TW"))) {
+      if (data.t > t_end - 0.8) {
         N_sum += La_N / o.dt;
         phi_sum += rr::rotor_dof(m.model, data, m.rotor, phi);
         ++n_avg;
@@ -63,10 +57,6 @@ TEST_CASE("rotor element: auxiliary-bearing disk rubs on a fixed ring, friction 
     }
     const double N = n_avg ? N_sum / n_avg : 0.0, phi_mean = n_avg ? phi_sum / n_avg : 0.0;
     const double phi_expected = -sign * mu * N * R * C_phi;
-    std::printf("rub sign %g: F %.4g N, active %ld steps, la_max %.4g N, N_mean %.4g N, slip err %.3g, "
-                "phi %.6g expected %.6g (rel %.3g), max pen %.3g m, n_avg %d\n",
-                sign, F, active, la_max, N, slip_err, phi_mean, phi_expected,
-                phi_mean / phi_expected - 1.0, data.run_stats.max_penetration, n_avg);
     CAPTURE(sign, F, active, la_max, N, phi_mean, phi_expected);
     CHECK(data.q.allFinite());
     CHECK(data.u.allFinite());

@@ -30,9 +30,9 @@ TEST_CASE("rotor element: no heap allocation inside a step after the first", "[r
     rr::RigModelOptions ro;
     ro.options.dt = 1e-4;
     ro.options.output_interval = 0.0;
-    ro.load = 50.0;            // exciter on from the start: the disk reaches the ring
+    ro.load = 50.0;  // exciter on from the start: the disk reaches the ring
     ro.load_on = 0.0;
-    ro.unbalance = 2e-4;       // and a sudden unbalance at the big disk during the counted steps
+    ro.unbalance = 2e-4;  // and a sudden unbalance at the big disk during the counted steps
     ro.unbalance_on = 0.05;
     ro.cb_bending = cb_bending;
     const rr::RigModel rig = rr::rig12_model(ro);

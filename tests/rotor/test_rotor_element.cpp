@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
-#include <cstdio>
 
 #include "engine/stages.h"
 #include "rotor/modal.h"
@@ -76,9 +75,6 @@ TEST_CASE("rotor element: Jeffcott unbalance orbit settles to m e w^2 / (k - m w
     const cd expected = m * j.e * w * w / cd(k - m * w * w, j.d_ext * w);  // phase 0 disk
     const double lag = std::atan2(j.d_ext * w, k - m * w * w);
     CAPTURE(ratio, std::abs(X), std::abs(expected), std::arg(X), -lag);
-    std::printf("jeffcott ratio %g: |X| %.9g expected %.9g rel %.3g; arg %.9g expected %.9g diff %.3g\n",
-                ratio, std::abs(X), std::abs(expected), std::abs(X) / std::abs(expected) - 1.0,
-                std::arg(X), -lag, wrap(std::arg(X) + lag));
     CHECK(std::abs(std::abs(X) / std::abs(expected) - 1.0) <= tol::kRotorJeffcottAmplitude);
     CHECK(std::abs(wrap(std::arg(X) + lag)) <= tol::kRotorJeffcottPhase);
     // Forward circular orbit: Y = -i X.
@@ -96,9 +92,9 @@ TEST_CASE("rotor element: 40-element shaft is bounded at dt = 1e-4 s, factorised
   const Eigen::VectorXd f = rr::standing_frequencies(full.matrices);
   const double dt = 1e-4;
   const double f_max = f.maxCoeff() / (2.0 * test::kPi);
-  std::printf("40 elements: f_max = %.6g Hz, 1/dt = %g Hz, ratio %.3g, omega_max dt = %.3g\n", f_max,
-              1.0 / dt, f_max * dt, f.maxCoeff() * dt);
-  CHECK(f_max * dt > 10.0);  // element frequencies far above 1/dt
+  INFO("highest eigenfrequency " << f_max << " Hz, 1/dt = " << 1.0 / dt << " Hz");
+  CHECK(f_max * dt > 10.0);  // measured 3.5e5 Hz: 35 / dt, omega_max dt = 222  // element
+                             // frequencies far above 1/dt
 
   Options o;
   o.dt = dt;
@@ -115,7 +111,8 @@ TEST_CASE("rotor element: 40-element shaft is bounded at dt = 1e-4 s, factorised
     eo.u0(rr::dof_index(n, rr::NodeDof::kBetaY)) = 1.0 * s;
     eo.u0(rr::dof_index(n, rr::NodeDof::kPhi)) = 1.0 * s;
   }
-  const rr::RotorHandle h = rr::add_rotor(b, "shaft", rotor, rr::constant_speed(rr::rpm(500.0)), eo);
+  const rr::RotorHandle h =
+      rr::add_rotor(b, "shaft", rotor, rr::constant_speed(rr::rpm(500.0)), eo);
   const Model model = b.build();
   Data data = make_data(model);
   evaluate_frames(model, data);
@@ -127,8 +124,7 @@ TEST_CASE("rotor element: 40-element shaft is bounded at dt = 1e-4 s, factorised
     q_max = std::max(q_max, data.q.cwiseAbs().maxCoeff());
   }
   const double E_end = kinetic_energy(model, data) + potential_energy(model, data);
-  std::printf("40 elements: E0 %.6g E_max %.6g (rel %.3g) E_end %.6g q_max %.3g\n", E0, E_max,
-              E_max / E0 - 1.0, E_end, q_max);
+  CAPTURE(E0, E_max, E_end, q_max);
   CHECK(data.q.allFinite());
   CHECK(data.u.allFinite());
   CHECK(E_max <= E0 * (1.0 + tol::kRotorStiffEnergy));
@@ -163,15 +159,15 @@ TEST_CASE("rotor element: free vibration of the standing shaft at the first eige
   while (data.t < 1.0) {
     step(model, data);
     const double x = rr::rotor_dof(model, data, h, ux);
-    if ((x_prev < 0.0) != (x < 0.0)) crossings.push_back(t_prev + (data.t - t_prev) * x_prev / (x_prev - x));
+    if ((x_prev < 0.0) != (x < 0.0))
+      crossings.push_back(t_prev + (data.t - t_prev) * x_prev / (x_prev - x));
     x_prev = x;
     t_prev = data.t;
   }
   REQUIRE(crossings.size() > 10);
   const double w = test::kPi * static_cast<double>(crossings.size() - 1) /
                    (crossings.back() - crossings.front());
-  std::printf("free vibration: %zu crossings, w %.9g, w1 %.9g (%.6g Hz) rel %.3g\n", crossings.size(),
-              w, w1, w1 / (2 * test::kPi), w / w1 - 1.0);
+  CAPTURE(crossings.size(), w, w1);
   CHECK(std::abs(w / w1 - 1.0) <= tol::kRotorFreeVibration);
   CHECK(data.run_stats.factorisations == 1);
 }
@@ -208,6 +204,15 @@ TEST_CASE("rotor element: node frames follow the node DOFs and spin with Omega",
   const FrameState& F0 = data.frames[static_cast<size_t>(h.node_frame[0])];
   CHECK(F0.r.x() == 0.0);
   CHECK(F0.ndof == 3);
+  // Only the listed nodes get frames when asked.
+  ModelBuilder b2;
+  rr::RotorElementOptions some;
+  some.frame_nodes = {2, 7};
+  const rr::RotorHandle h2 = rr::add_rotor(b2, "s", rotor, rr::constant_speed(Omega), some);
+  const Model m2 = b2.build();
+  CHECK(m2.frames.size() == 2);
+  CHECK(h2.node_frame[7] == m2.find_frame("s/node7"));
+  CHECK(h2.node_frame[3] == -1);
 }
 
 TEST_CASE("rotor element: bad input is refused naming the rotor", "[rotor][element][input]") {
@@ -221,14 +226,70 @@ TEST_CASE("rotor element: bad input is refused naming the rotor", "[rotor][eleme
   eo.q0 = Eigen::VectorXd::Zero(3);
   CHECK_THROWS_WITH(rr::add_rotor(b, "shaft", rotor, rr::constant_speed(1.0), eo),
                     Catch::Contains("rotor 'shaft'") && Catch::Contains("initial state"));
+  eo.q0.resize(0);
+  eo.frame_nodes = {rotor.n_nodes};
+  CHECK_THROWS_WITH(rr::add_rotor(b, "shaft", rotor, rr::constant_speed(1.0), eo),
+                    Catch::Contains("rotor 'shaft'") && Catch::Contains("frame node"));
+  eo.frame_nodes.clear();
   rr::CraigBamptonOptions cb;
   cb.boundary_nodes = {3};
   const rr::RotorHandle h =
       rr::add_rotor(b, "cb", rotor, rr::craig_bampton(rotor, cb), rr::constant_speed(1.0));
-  CHECK_THROWS_WITH(rr::node_frame(h, 4), Catch::Contains("rotor 'cb'") && Catch::Contains("no frame"));
+  CHECK_THROWS_WITH(rr::node_frame(h, 4),
+                    Catch::Contains("rotor 'cb'") && Catch::Contains("no frame"));
   CHECK(rr::node_frame(h, 3) >= 0);
   CHECK_THROWS_WITH(rr::add_unbalance(b, h, "u", 99, 1e-4, 0.0),
                     Catch::Contains("rotor 'cb'") && Catch::Contains("node 99"));
   CHECK_THROWS_WITH(rr::add_synchronous_load(b, h, "l", 3, -1.0, 0.0),
                     Catch::Contains("synchronous load 'l'"));
+}
+
+TEST_CASE("rotor element: spin-locked forcing follows gamma = int Omega [T 2.51]; node loads",
+          "[rotor][element][forcing]") {
+  // Run-up ramp 0 -> 1000 rpm in 2 s; evaluated at t = 1.3 s on a model at rest (h = forces).
+  rr::RotorDefinition def = rr::rig_definition(rr::rig_12mm_shaft());
+  const rr::Rotor plain = rr::build_rotor(def);
+  const rr::RigNodes nodes = rr::rig_nodes(rr::rig_12mm_shaft(), plain);
+  for (rr::Disk& d : def.disks)
+    if (d.node == nodes.big_disk) {
+      d.eccentricity = 2e-4;
+      d.phase = 0.3;
+    }
+  const rr::Rotor rotor = rr::build_rotor(def);
+  TimeFunction ramp;
+  ramp.kind = TimeFunctionKind::kRamp;
+  ramp.a = rr::rpm(1000.0);
+  ramp.T = 2.0;
+  const double t = 1.3;
+  const double gamma = ramp.integral(t), Omega = ramp(t), Omega_dot = ramp.derivative(t);
+  REQUIRE(gamma == Approx(0.5 * ramp.a * t * t / ramp.T));
+  for (int cb : {0, 1}) {
+    CAPTURE(cb);
+    ModelBuilder b;
+    b.options().output_interval = 0.0;
+    rr::CraigBamptonOptions cbo;
+    cbo.boundary_nodes = {nodes.magnetic_bearing_disk};
+    const rr::LinearRotor coordinates =
+        cb ? rr::craig_bampton(rotor, cbo) : rr::constrained_rotor(rotor);
+    const rr::RotorHandle h = rr::add_rotor(b, "r", rotor, coordinates, ramp);
+    // (U3) order 1 and order 0 (fixed direction) loads, and an engine ExternalLoad.
+    rr::add_synchronous_load(b, h, "sync", nodes.magnetic_bearing_disk, 10.0, 0.1, 1.0);
+    rr::add_synchronous_load(b, h, "fixed", nodes.magnetic_bearing_disk, 5.0, 0.5 * test::kPi, 0.0);
+    const double Omega_F = 30.0;
+    add_rotating_force(b, "rotating", rr::node_frame(h, nodes.magnetic_bearing_disk), 7.0, Omega_F,
+                       0.2);
+    const Model model = b.build();
+    Data data = make_data(model);
+    data.t_eval = t;
+    evaluate_frames(model, data);
+    compute_h(model, data);
+    // Expected physical force, mapped by T^T.
+    Eigen::VectorXd f = rr::unbalance_force(rotor, gamma, Omega, Omega_dot);
+    const int mx = rr::dof_index(nodes.magnetic_bearing_disk, rr::NodeDof::kUx);
+    f(mx) += 10.0 * std::cos(gamma + 0.1) + 7.0 * std::cos(Omega_F * t + 0.2);
+    f(mx + 1) += 10.0 * std::sin(gamma + 0.1) + 5.0 + 7.0 * std::sin(Omega_F * t + 0.2);
+    const Eigen::VectorXd h_expected = coordinates.T.transpose() * f;
+    CHECK((data.h - h_expected).cwiseAbs().maxCoeff() <=
+          tol::kRotorRoundOff * h_expected.cwiseAbs().maxCoeff());
+  }
 }

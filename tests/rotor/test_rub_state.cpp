@@ -10,6 +10,7 @@
 #include "tests/support/tolerances.h"
 
 using namespace rubsim::rotor;
+namespace tol = rubsim::tol;
 
 namespace {
 
@@ -84,7 +85,8 @@ TEST_CASE("rub state: circle at -3x in permanent contact is backward whirl", "[r
   }
 }
 
-TEST_CASE("rub state: intermittent contact is partial rub, with exact figures", "[rotor][rub_state]") {
+TEST_CASE("rub state: intermittent contact is partial rub, with exact figures",
+          "[rotor][rub_state]") {
   // Each revolution: one impact at sample 10, contact for 30 samples with a half-sine force of
   // peak 400 N, free flight otherwise; the orbit whirls at +1x.
   RubHistory h = circle(0.9e-3, 1.0, 6, false, 0.0);
@@ -134,7 +136,8 @@ TEST_CASE("rub state: a small orbit without contact has no contact", "[rotor][ru
   CHECK(c.summary.dominant == RubState::kNoContact);
 }
 
-TEST_CASE("rub state: spin speed instead of angle, incomplete last revolution", "[rotor][rub_state]") {
+TEST_CASE("rub state: spin speed instead of angle, incomplete last revolution",
+          "[rotor][rub_state]") {
   RubHistory h = circle(1e-3, 1.0, 3, true, 10.0);
   h.Omega.assign(h.t.size(), 50.0);
   h.gamma.clear();
@@ -150,7 +153,8 @@ TEST_CASE("rub state: spin speed instead of angle, incomplete last revolution", 
   }
   const RubClassification c = classify_rub(h);
   CHECK(c.revolutions.size() == 3);
-  CHECK(c.gamma.back() == Approx(50.0 * h.t.back()).epsilon(1e-12));  // (RS2), exact for constant Omega
+  CHECK(c.gamma.back() ==
+        Approx(50.0 * h.t.back()).epsilon(1e-12));  // (RS2), exact for constant Omega
   // Spinning the other way: a forward whirl is a whirl with the spin, ratio +1 again.
   RubHistory reverse = circle(1e-3, 1.0, 3, true, 10.0, -50.0);
   const RubClassification r = classify_rub(reverse);
@@ -203,9 +207,10 @@ TEST_CASE("rub state: the rules (RS5)-(RS9) at their thresholds", "[rotor][rub_s
   CHECK(classify_revolution(o.permanent_fraction, 0, 1.1, o) == RubState::kUnclassified);
   CHECK(classify_revolution(1.0, 0, 0.0, o) == RubState::kUnclassified);  // resting on the ring
   CHECK(classify_revolution(0.9, 3, 1.0, o) == RubState::kPartialRub);
-  CHECK(classify_revolution(o.backward_fraction, 2, -o.backward_ratio, o) == RubState::kBackwardWhirl);
-  CHECK(classify_revolution(0.7, 2, -5.0, o) == RubState::kPartialRub);   // too little contact
-  CHECK(classify_revolution(1.0, 0, -0.2, o) == RubState::kUnclassified); // slow backward drift
+  CHECK(classify_revolution(o.backward_fraction, 2, -o.backward_ratio, o) ==
+        RubState::kBackwardWhirl);
+  CHECK(classify_revolution(0.7, 2, -5.0, o) == RubState::kPartialRub);    // too little contact
+  CHECK(classify_revolution(1.0, 0, -0.2, o) == RubState::kUnclassified);  // slow backward drift
 }
 
 TEST_CASE("rub state: inadmissible histories throw naming the quantity", "[rotor][rub_state]") {

@@ -48,13 +48,26 @@ constexpr double kRegularisedSlideSpeed = 1e-10;
 /// Its stop distance against (v0^2 + v_eps^2) / (2 mu g), relative: measured 2.9e-8 (the v_eps^2
 /// term is 1e-6 of it and is resolved); 2e-7.
 constexpr double kRegularisedSlideDistance = 2e-7;
-/// Disk pressed into the ring: set-valued N and |F_T| against F / sqrt(1 + mu^2), mu N (solver
-/// tolerance level; measured < 1e-10 relative); 1e-6.
-constexpr double kRingPressSetValued = 1e-6;
+/// Disk pressed into the ring: set-valued N and |F_T| against F / sqrt(1 + mu^2), mu N, started
+/// at the equilibrium angle: measured 2.2e-16 relative (one contact, exact block solve); 1e-9.
+constexpr double kRingPressSetValued = 1e-9;
 /// The same for the regularised contact, time mean over 0.05 s after settling: measured 1.4e-4
 /// (N, |F_T|) and 7e-5 (penetration against (N / c_c)^(2/3)) relative, the remainder of the
 /// undamped tangential sway the start excites; 1e-3.
 constexpr double kRingPressRegularised = 1e-3;
+
+// ---- contacts: semi-smooth Newton solver (contacts/newton_solver.h) --------------------------
+/// Tolerance of the tight Newton solves, on fclib_error (Q6) and law_residual at once: near the
+/// solution Newton converges in a few steps (measured 3 to 4 iterations on the random and
+/// manufactured problems, |La - La*|_inf <= 8.1e-15 N s), so round-off is the limit.
+constexpr double kNewtonTight = 1e-14;
+/// The assembled Jacobian (N4) against central differences of Phi (N3), h = 1e-6, entries of
+/// order 1 (truncation h^2 |Phi'''| / 6 on the curved sliding pieces, round-off eps / h):
+/// measured <= 2.4e-10 over 10 random points; 1e-8, while a wrong entry is of order 0.1.
+constexpr double kNewtonJacobianFd = 1e-8;
+/// Newton (kNewtonTight) against Gauss-Seidel (tol 1e-14 on the change and the residual) on the
+/// same random SPD problem, |La_newton - La_gs|_inf [N s]: measured <= 8.8e-15; 1e-12.
+constexpr double kNewtonAgreement = 1e-12;
 
 // ---- engine ------------------------------------------------------------------------------------
 /// Dense vs sparse Delassus: same factor, different summation order; 2000 steps of the kitchen-sink
@@ -176,38 +189,58 @@ constexpr double kRotorRigMesh = 1e-4;
 /// 1.5e-16 (the 6e-10 relative error of the lowest omega is this absolute round-off); 1e-12.
 constexpr double kRotorEigenRoundOff = 1e-12;
 /// Jeffcott steady unbalance amplitude from the time simulation (dt = 1e-4 s, theta = 0.5, fit
-/// over 0.2 s after 0.4 s) against m e w^2 / |k - m w^2 + i d w|, relative: TODO.
+/// over 0.2 s after 0.4 s, zeta = 0.1) against m e w^2 / |k - m w^2 + i d w|, relative: measured
+/// 3.4e-5 at 0.5 w_n and 2.9e-4 at 2 w_n, the trapezoidal rule's (w dt)^2 / 12 = 2.5e-4; 1e-3.
 constexpr double kRotorJeffcottAmplitude = 1e-3;
-/// Its phase against -atan2(d w, k - m w^2) [rad]: TODO.
-constexpr double kRotorJeffcottPhase = 1e-3;
-/// 40-element shaft, all modes excited, 5000 steps at 500 rpm: relative energy growth: TODO.
+/// Its phase against -atan2(d w, k - m w^2) [rad]: measured 3.0e-6 and 5.6e-5; 5e-4.
+constexpr double kRotorJeffcottPhase = 5e-4;
+/// 40-element shaft, every mode excited, 5000 steps at 500 rpm and omega_max dt = 222: relative
+/// growth of the energy above its initial value: measured 0 (theta = 0.5 keeps the quadratic
+/// energy, the gyroscopic terms do no work, the damping removes energy); 1e-9 for round-off.
 constexpr double kRotorStiffEnergy = 1e-9;
 /// Free vibration frequency from zero crossings over 1 s against the first standing
-/// eigenfrequency: TODO.
+/// eigenfrequency (12 mm rig, 23.9 Hz, dt = 1e-4 s): measured 1.1e-4 (the higher modes in the
+/// static initial line shift the crossings; the trapezoidal error is (w dt)^2 / 12 = 2e-5); 1e-3.
 constexpr double kRotorFreeVibration = 1e-3;
-/// Craig-Bampton (boundary: magnetic and auxiliary disks, 4 + 4 + 2 modes) against the full 12 mm
-/// rig: frequencies below half the cut-off and the unbalance response at 500 rpm: TODO.
+/// Craig-Bampton (boundary: magnetic and auxiliary disks, 4 + 4 + 2 modes, cut-off 1255 Hz)
+/// against the full 12 mm rig: the four bending frequencies below half the cut-off, measured
+/// <= 1.1e-4 (404 Hz mode), and the unbalance response at 500 rpm, 8.4e-7; 1e-3.
 constexpr double kRotorCraigBamptonFrequency = 1e-3;
-/// Craig-Bampton (6 + 6 + 2 modes) against the full model, impact of the disk on the ring:
-/// first impulse and orbit over 50 ms, relative: TODO.
-constexpr double kRotorCraigBamptonImpact = 2e-2;
-/// Rubbing disk: |La_T| = mu La_N while slipping, relative to La_N: TODO.
+/// Craig-Bampton (boundary: magnetic and auxiliary disks, 10 + 10 + 2 modes) against the full
+/// 12 mm rig, impact of the disk on the ring and 50 ms of whirl around it: impulse of the first
+/// impact, measured 2.4e-5 (6 modes: 2.1e-4); 1e-3.
+constexpr double kRotorCraigBamptonImpulse = 1e-3;
+/// ... and the largest orbit difference relative to the largest orbit radius: measured 1.2e-3
+/// (6 modes: 4.7e-2, the truncated modes shift the whirl phase); 1e-2.
+constexpr double kRotorCraigBamptonOrbit = 1e-2;
+/// Rubbing disk: |La_T| = mu La_N while slipping, relative to La_N: measured 0 (the projection
+/// onto the friction interval is exact when sliding); 1e-6 for other solver paths.
 constexpr double kRotorRubSlip = 1e-6;
-/// Mean torsion of the rubbing disk against -sign(Omega) mu N R C_phi (quasi-static): TODO.
-constexpr double kRotorRubTorsion = 0.05;
+/// Mean torsion of the rubbing disk over 0.8 s against -sign(Omega) mu N R C_phi with the mean
+/// normal force: measured 5.4e-3 (the lightly damped 37 Hz torsion mode leaves end-of-window
+/// terms J (u_end - u_start) / (T M) of up to ~1e-2); 3e-2.
+constexpr double kRotorRubTorsion = 3e-2;
 
 // ---- rotor: rub-state classification (rotor/rub_state.h) --------------------------------------
-/// Synthetic orbits: whirl ratio and fractions are sums of a few hundred exact angle steps
-/// (measured TODO); 1e-12.
+/// Synthetic orbits: whirl ratios, fractions and means are sums of a few hundred exact angle
+/// steps (measured at round-off, < 1e-14); 1e-12.
 constexpr double kRubStateExact = 1e-12;
-/// Set-valued full annular rub (disk driven by a rotating load, dt = 1e-4 s): whirl ratio 1 and
-/// the brief's 0.01.
+/// Full annular rub of a simulation (disk driven by a rotating load): whirl ratio against 1, the
+/// brief's 0.01; measured <= 5.2e-4 from the third revolution on (the start's transient decays).
 constexpr double kRubStateSynchronous = 0.01;
-/// Rolling backward whirl, set-valued: whirl ratio against -R_d / c and N against
-/// (m (omega R_d / c)^2 - k) c, relative (TODO).
-constexpr double kRubStateRolling = 1e-3;
-/// Rolling backward whirl, regularised (penetration ~2 % of c widens the orbit): ratio against
-/// -R_d / (c + delta) and N (TODO).
-constexpr double kRubStateRollingRegularised = 1e-2;
+/// Its mean normal force per revolution against the steady-state root at the orbit radius,
+/// relative: measured 1.2e-4 set-valued (dt = 1e-4 s, the load's O(dt) phase, as in
+/// test_ring.cpp) and 2.0e-4 regularised (dt = 1e-5 s, midpoint: see kRubStateRollingRegularised);
+/// 1e-3.
+constexpr double kRubStateFullRubForce = 1e-3;
+/// Rolling backward whirl, set-valued (dt = 1e-5 s, whirl 1000 rad/s): whirl ratio against
+/// -R_d / c and N against (m omega_w^2 - k) c, relative: measured 8.3e-6 and 4.5e-5; 5e-4.
+constexpr double kRubStateRolling = 5e-4;
+/// Rolling backward whirl, regularised (dt = 2e-6 s): ratio against -R_d / e at the orbit radius
+/// e = c + delta measured 1.6e-7; N measured 1.06e-3 low: the midpoint scheme reads the damping
+/// term's delta' at (q_mid, u_k), a spurious opening rate v omega_w dt / 2 on the curved orbit,
+/// which lowers the force by (3/4) alpha v omega_w dt = 1.03e-3 (halves with dt: 5.2e-4 at
+/// dt = 1e-6 s); 3e-3.
+constexpr double kRubStateRollingRegularised = 3e-3;
 
 }  // namespace rubsim::tol
