@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +14,6 @@ namespace rubsim {
 namespace {
 
 using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-using ColumnMajorMatrix = Eigen::SparseMatrix<double>;
 
 /// (P1) into y.
 void product(const ContactProblem& problem, const Eigen::VectorXd& La, Eigen::VectorXd& y) {
@@ -66,7 +66,7 @@ void project_block(const ContactBlock& block, const double* La, const double* y,
                    double* Phi, double* A) {
   const int s = block.size;
   if (A) {
-    for (int i = 0; i < s; ++i) std::fill(A + 6 * i, A + 6 * i + s, 0.0);
+    for (std::ptrdiff_t i = 0; i < s; ++i) std::fill(A + 6 * i, A + 6 * i + s, 0.0);
   }
   if (!block.active) {  // P = 0
     for (int i = 0; i < s; ++i) Phi[i] = La[i];
@@ -178,7 +178,7 @@ void build_pattern(const ContactProblem& problem, NewtonWorkspace& work) {
   for (const ContactBlock& block : problem.blocks) {
     work.pattern_blocks.push_back(block.offset);
     work.pattern_blocks.push_back(block.size);
-    const auto first = work.columns.size();
+    const auto first = static_cast<std::ptrdiff_t>(work.columns.size());
     for (int j = block.offset; j < block.offset + block.size; ++j) {
       work.columns.push_back(j);
       for (RowMajorMatrix::InnerIterator it(problem.G, j); it; ++it) {
@@ -189,7 +189,7 @@ void build_pattern(const ContactProblem& problem, NewtonWorkspace& work) {
     work.columns.erase(std::unique(work.columns.begin() + first, work.columns.end()),
                        work.columns.end());
     work.block_start.push_back(static_cast<int>(work.columns.size()));
-    const int width = static_cast<int>(work.columns.size() - first);
+    const int width = static_cast<int>(static_cast<std::ptrdiff_t>(work.columns.size()) - first);
     const auto begin = work.columns.begin() + first;
     for (int j = block.offset; j < block.offset + block.size; ++j) {
       work.row_start[j + 1] = work.row_start[j] + width;

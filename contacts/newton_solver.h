@@ -74,7 +74,8 @@ struct NewtonOptions {
   int max_iterations = 200;  ///< Newton iterations (each one factorisation) [-]
   /// (N5) proximal regularisation delta at the start, relative to the unit diagonal of R G,
   /// >= 0 (0: plain Newton, singular where G is rank deficient). Every fclib problem converges
-  /// for 3e-3..1e-1 (docs/benchmarks.md); 1e-2 is in the middle of that range [-].
+  /// to 1e-8 without a fallback for 1e-4..1 (docs/benchmarks.md); 1e-2 is near the fewest
+  /// iterations on spheres-in-a-box and Capsules [-].
   double regularisation = 1e-2;
   double sigma = 1e-4;          ///< (N6) Armijo sufficient-decrease parameter, in (0, 0.5) [-]
   double beta = 0.5;            ///< (N6) backtracking factor, in (0, 1) [-]

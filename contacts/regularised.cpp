@@ -106,6 +106,20 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
     fail(w + ": sat width v_eps must be > 0 m/s, got " + num(p_.v_eps) + " m/s");
 }
 
+std::vector<std::string> HuntCrossleyContact::output_labels() const {
+  return {"g_N [m]", "delta' (penetration rate) [m/s]", "F_N (Hunt-Crossley force) [N]",
+          "|F_T| (smoothed Coulomb force) [N]", "closed [-]"};
+}
+
+void HuntCrossleyContact::output(const Model& model, const Data& data, double* values) const {
+  const HuntCrossleyState s = state(model, data);
+  values[0] = s.g_N;
+  values[1] = s.delta_dot;
+  values[2] = s.F_N;
+  values[3] = s.F_T.norm();
+  values[4] = s.closed ? 1.0 : 0.0;
+}
+
 void HuntCrossleyContact::check_frames(const Model& model) const {
   const int n = static_cast<int>(model.frames.size());
   if (p_.frame1 >= n || p_.frame2 >= n) {

@@ -94,6 +94,12 @@ class HuntCrossleyContact : public ForceElement {
   /// evaluate_frames: that state). No allocation. Throws as add_h.
   HuntCrossleyState state(const Model& model, const Data& data) const;
 
+  /// Frame checks at ModelBuilder::build() (as add_h would throw later).
+  void validate(const Model& model) const override { check_frames(model); }
+  /// links/<name>: g_N [m], delta' [m/s], F_N [N], |F_T| [N], closed [-].
+  std::vector<std::string> output_labels() const override;
+  void output(const Model& model, const Data& data, double* values) const override;
+
   const HuntCrossleyParameters& parameters() const { return p_; }
 
  private:

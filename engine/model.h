@@ -169,6 +169,17 @@ class ForceElement {
   /// Adds the element's generalised forces to h (size nu) at the state of `data`.
   /// Must not allocate (it is called inside the step).
   virtual void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const = 0;
+  /// Called once by ModelBuilder::build() with the laid-out model; throws ModelError naming the
+  /// element and the quantity (frame indices, parameters).
+  virtual void validate(const Model& model) const { (void)model; }
+  /// Column labels (after "time") of the element's output series links/<name>; empty: none.
+  virtual std::vector<std::string> output_labels() const { return {}; }
+  /// Writes output_labels().size() values for the current state (no allocation).
+  virtual void output(const Model& model, const Data& data, double* values) const {
+    (void)model;
+    (void)data;
+    (void)values;
+  }
 };
 
 /// The immutable model. Fields are public for reading; only ModelBuilder writes them.

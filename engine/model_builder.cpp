@@ -355,6 +355,7 @@ Model ModelBuilder::build() {
   model.n_rows = m;
 
   validate(model.options);
+  for (const auto& element : model.force_elements) element->validate(model);
   const Options& o = model.options;
   model.output_every =
       o.output_interval > 0.0 ? static_cast<int>(std::lround(o.output_interval / o.dt)) : 0;

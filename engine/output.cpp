@@ -81,6 +81,16 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     joint_series_.push_back(writer_.add_series("links/" + k.name,
                                                std::string(to_string(k.kind)) + " joint", l));
   }
+  for (const auto& element : model.force_elements) {
+    std::vector<std::string> l = element->output_labels();
+    if (l.empty()) {
+      element_series_.push_back(-1);
+      continue;
+    }
+    l.insert(l.begin(), "time");
+    width = std::max(width, l.size());
+    element_series_.push_back(writer_.add_series("links/" + element->name(), "force element", l));
+  }
   energy_series_ = writer_.add_series("observers/energy", "mechanical energy",
                                       {"time", "kinetic [J]", "potential [J]", "total [J]"});
   solver_series_ = writer_.add_series(
@@ -124,6 +134,12 @@ void Output::write(const Model& model, Data& data) {
     for (int i = 0; i < n; ++i) r[k++] = data.La(first + i);
     for (int i = 0; i < n; ++i) r[k++] = data.La(first + i) / dt;
     writer_.append(joint_series_[j], r, k);
+  }
+  for (size_t e = 0; e < model.force_elements.size(); ++e) {
+    if (element_series_[e] < 0) continue;
+    r[0] = data.t;
+    model.force_elements[e]->output(model, data, r + 1);
+    writer_.append(element_series_[e], r, writer_.columns(element_series_[e]));
   }
   const double T = kinetic_energy(model, data), V = potential_energy(model, data);
   r[0] = data.t;

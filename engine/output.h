@@ -4,6 +4,7 @@
 //   links/<contact>     time, g_N, gd (after the step), La (impulse over the step) [N s],
 //                       la = La/dt (average force) [N], active
 //   links/<joint>       time, g_B, La_B [N s], la_B [N]
+//   links/<element>     time, the force element's own columns (ForceElement::output_labels)
 //   observers/energy    time, kinetic, potential, total [J]
 //   solver              time, iterations, residual, change, status, active contacts,
 //                       max penetration, max joint violation, correction iterations, retried
@@ -32,7 +33,7 @@ class Output {
 
  private:
   H5Writer writer_;
-  std::vector<int> body_series_, contact_series_, joint_series_;
+  std::vector<int> body_series_, contact_series_, joint_series_, element_series_;
   int energy_series_ = -1, solver_series_ = -1;
   std::vector<double> row_;
 };

@@ -29,10 +29,19 @@ std::vector<bool> fixed_mask(const char* who, int n_dofs, const std::vector<int>
   return fixed;
 }
 
-// Rows idx, columns jdx of a sparse matrix, dense.
-MatrixXd block(const Sparse& X, const std::vector<int>& idx, const std::vector<int>& jdx) {
-  const MatrixXd Xd(X);
-  return Xd(idx, jdx);
+// Selection matrix S (n x idx.size()) with S(idx[k], k) = 1: S^T X S picks rows and columns.
+Sparse selection(int n, const std::vector<int>& idx) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t k = 0; k < idx.size(); ++k) t.emplace_back(idx[k], static_cast<int>(k), 1.0);
+  Sparse S(n, static_cast<Eigen::Index>(idx.size()));
+  S.setFromTriplets(t.begin(), t.end());
+  return S;
+}
+
+// Rows and columns idx of a sparse matrix, dense.
+MatrixXd block(const Sparse& X, const std::vector<int>& idx) {
+  const Sparse S = selection(static_cast<int>(X.rows()), idx);
+  return MatrixXd(Sparse(S.transpose() * X * S));
 }
 
 bool is_symmetric(const Sparse& X) {
@@ -175,12 +184,7 @@ LinearRotor craig_bampton(const Rotor& rotor, const CraigBamptonOptions& o) {
   // Static constraint modes Psi = -K_II^-1 K_IB.
   MatrixXd Psi = MatrixXd::Zero(n_I, n_B);
   if (n_I > 0 && n_B > 0) {
-    Sparse sel_I(rotor.n_dofs, n_I), sel_B(rotor.n_dofs, n_B);
-    std::vector<Eigen::Triplet<double>> tI, tB;
-    for (int k = 0; k < n_I; ++k) tI.emplace_back(I[static_cast<std::size_t>(k)], k, 1.0);
-    for (int k = 0; k < n_B; ++k) tB.emplace_back(B[static_cast<std::size_t>(k)], k, 1.0);
-    sel_I.setFromTriplets(tI.begin(), tI.end());
-    sel_B.setFromTriplets(tB.begin(), tB.end());
+    const Sparse sel_I = selection(rotor.n_dofs, I), sel_B = selection(rotor.n_dofs, B);
     Sparse K_II = sel_I.transpose() * m.K * sel_I;
     const MatrixXd K_IB = MatrixXd(sel_I.transpose() * m.K * sel_B);
     K_II.makeCompressed();
@@ -218,8 +222,8 @@ LinearRotor craig_bampton(const Rotor& rotor, const CraigBamptonOptions& o) {
         << local.size() << " DOFs of that group";
       throw std::invalid_argument(s.str());
     }
-    const MatrixXd Mg = block(m.M, global, global);
-    const MatrixXd Kg = block(m.K, global, global);
+    const MatrixXd Mg = block(m.M, global);
+    const MatrixXd Kg = block(m.K, global);
     Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(0.5 * (Kg + Kg.transpose()), Mg);
     if (es.info() != Eigen::Success)
       throw std::runtime_error(std::string(who) +

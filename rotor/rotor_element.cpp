@@ -1,6 +1,7 @@
 #include "rotor/rotor_element.h"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 

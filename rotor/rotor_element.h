@@ -38,7 +38,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,9 +58,9 @@ struct RotorElementOptions {
   Eigen::VectorXd u0;            ///< initial physical velocities, size n_dofs (empty: 0)
   bool disk_unbalance = true;    ///< add (U1, U2) for the disks with m e > 0
   TimeFunction unbalance_shape;  ///< s(t) of the disks' unbalance (default: constant 1)
-  Eigen::Vector3d gravity =
-      Eigen::Vector3d::Zero();   ///< [m/s^2]; constant f = T^T M g_nodes.
-                                 ///< Default 0: x are deviations from the static equilibrium
+  /// Gravity [m/s^2] on the node translations, a constant f = T^T M g_nodes. Default 0: x are
+  /// deviations from the static equilibrium (the ring centred on the rotor at rest).
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   std::vector<int> frame_nodes;  ///< nodes that get a frame; empty: every physical node (the
                                  ///< engine evaluates every frame in every step: long shafts
                                  ///< run faster with only the frames they use)

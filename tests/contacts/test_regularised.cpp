@@ -146,12 +146,10 @@ TEST_CASE("Hunt-Crossley element: parameters are validated with the element's na
   });
   CHECK_THROWS_AS(hunt_crossley_alpha(0.0, 1.0), std::invalid_argument);
   CHECK_THROWS_AS(hunt_crossley_alpha(0.5, 0.0), std::invalid_argument);
-  // A frame index beyond the model is caught when the element first runs.
+  // A frame index beyond the model is caught when the model is built (ForceElement::validate).
   add_hunt_crossley_contact(b, "rub", K, f_disk, 7, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 1e-3);
-  const Model model = b.build();
-  Data data = make_data(model);
-  CHECK_THROWS_AS(step(model, data), ModelError);
-  CHECK_THROWS_AS(hunt_crossley_state(model, data, "no such contact"), std::invalid_argument);
+  REQUIRE_THROWS_WITH(b.build(), Catch::Matchers::Contains("rub") &&
+                                     Catch::Matchers::Contains("frame index 7"));
 }
 
 TEST_CASE("Hunt-Crossley ball drop: restitution close to e for alpha = (1 - e) / v_in",
