@@ -61,6 +61,7 @@ add_subdirectory(elements)
 add_subdirectory(rotor)
 add_subdirectory(controller)
 add_subdirectory(app)
+add_subdirectory(examples)
 
 if(RUBSIM_BUILD_TESTS)
   enable_testing()

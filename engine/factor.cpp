@@ -105,6 +105,9 @@ void SparseFactor::analyze(const Eigen::SparseMatrix<double>& A_in, bool symmetr
     s.Ax.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
     umfpack_di_defaults(s.control);
     s.control[UMFPACK_PRL] = 0;
+    // No iterative refinement: the spinning Mhat is mass-dominated and well conditioned, and the
+    // refinement sweeps cost ~70 % of a 1000-element shaft's step (measured, bench_rotor).
+    s.control[UMFPACK_IRSTEP] = 0;
     const int status = umfpack_di_symbolic(s.n, s.n, s.Ap.data(), s.Ai.data(), s.Ax.data(),
                                            &s.symbolic, s.control, s.info);
     if (status != UMFPACK_OK)

@@ -13,3 +13,8 @@ foreach(scenario ${rubsim_example_scenarios})
            COMMAND rubsim run ${scenario} -o ${CMAKE_BINARY_DIR}/examples/${example}.h5 --quiet)
   set_tests_properties(example_${example} PROPERTIES TIMEOUT 120 LABELS example)
 endforeach()
+
+# The C++ rotor-rub example, in its short CI form (load at 0.2 s, end at 0.4 s).
+add_test(NAME example_rotor_rub
+         COMMAND example_rotor_rub ${CMAKE_BINARY_DIR}/examples/rotor_rub_ci.h5 0.2 0.4)
+set_tests_properties(example_rotor_rub PROPERTIES LABELS example TIMEOUT 300)
