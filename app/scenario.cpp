@@ -374,7 +374,6 @@ class ScenarioReader {
     } catch (const std::invalid_argument& e) {
       source_.fail(mark, e.what());
     }
-    add_frame_name(r.name, mark);
     for (int i = 0; i < r.rotor.n_nodes; ++i)
       add_frame_name(r.name + "/node" + std::to_string(i), mark);
     places_.push_back({"'" + r.name + "'", mark});
@@ -504,7 +503,8 @@ std::string default_output_path(const std::string& scenario_path) {
 
 namespace scenario_yaml {
 
-TimeFunction read_time_function(const MapReader& owner, const std::string& key) {
+TimeFunction read_time_function(const MapReader& owner, const std::string& key,
+                                const Strings& extra_keys) {
   const MapReader m = owner.sub(key);
   TimeFunction f;
   const std::string kind =
@@ -515,7 +515,9 @@ TimeFunction read_time_function(const MapReader& owner, const std::string& key) 
                        : kind == "sine"   ? Strings{"kind", "a", "t0", "frequency", "phase"}
                        : kind == "pulse"  ? Strings{"kind", "a", "t0", "T"}
                                           : Strings{"kind", "t", "f"};
-  m.allow(keys, "a " + kind + " time function");
+  Strings allowed = keys;
+  allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
+  m.allow(allowed, "a " + kind + " time function");
   f.a = m.number("a", "-", 1.0);
   f.t0 = m.number("t0", "s", 0.0);
   if (kind == "constant") f.kind = TimeFunctionKind::kConstant;

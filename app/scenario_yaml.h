@@ -275,8 +275,10 @@ class MapReader {
 
 
 /// A time function given as the map under `key` of `owner` (the `shape` of a load, the `speed`
-/// of a rotor), with the keys of docs/scenario-format.md ("loads"); validated.
-TimeFunction read_time_function(const MapReader& owner, const std::string& key);
+/// of a rotor), with the keys of docs/scenario-format.md ("loads"); validated. `extra_keys` are
+/// allowed besides (read by the caller).
+TimeFunction read_time_function(const MapReader& owner, const std::string& key,
+                                const Strings& extra_keys = {});
 
 }  // namespace rubsim::scenario_yaml
 

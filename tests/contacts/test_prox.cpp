@@ -108,7 +108,7 @@ Eigen::Vector3d random_in_cone(std::mt19937& rng, double mu) {
 
 }  // namespace
 
-TEST_CASE("prox_normal: projection onto [0, inf)", "[contacts][prox]") {
+TEST_CASE("prox_normal: projection onto the half-line x >= 0", "[contacts][prox]") {
   std::mt19937 rng(20240501);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
   for (int s = 0; s < kSamples; ++s) {

@@ -244,7 +244,7 @@ TEST_CASE("rotor element: bad input is refused naming the rotor", "[rotor][eleme
                     Catch::Contains("synchronous load 'l'"));
 }
 
-TEST_CASE("rotor element: spin-locked forcing follows gamma = int Omega [T 2.51]; node loads",
+TEST_CASE("rotor element: spin-locked forcing follows gamma = int Omega [T 2.51], node loads",
           "[rotor][element][forcing]") {
   // Run-up ramp 0 -> 1000 rpm in 2 s; evaluated at t = 1.3 s on a model at rest (h = forces).
   rr::RotorDefinition def = rr::rig_definition(rr::rig_12mm_shaft());
