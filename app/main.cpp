@@ -2,6 +2,7 @@
 // dispatches, and turns exceptions into the exit codes below.
 //
 //   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--quiet]
+//   rubsim modal SCENARIO [-o FILE] [--speeds A:B:N] [--modes N] [--quiet]
 //   rubsim --version
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
@@ -16,6 +17,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/modal_command.h"
+#include "app/rotor_scenario.h"
 #include "app/scenario.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
@@ -86,6 +89,60 @@ int run_command(const RunArgs& args) {
   return kExitOk;
 }
 
+struct ModalArgs {
+  std::string scenario;
+  std::string output;  ///< empty: default_modal_output_path(scenario)
+  std::string speeds;  ///< "A:B:N" [rpm]; empty: the default range (modal_command.h)
+  int modes = 6;
+  bool quiet = false;
+};
+
+void add_modal_command(CLI::App& app, ModalArgs& args) {
+  CLI::App* modal = app.add_subcommand(
+      "modal",
+      "eigenfrequencies, Campbell diagram and critical speeds of the scenario's rotor");
+  modal->add_option("SCENARIO", args.scenario, "scenario file with a `rotor` section")->required();
+  modal->add_option("-o,--output", args.output,
+                    "HDF5 output file (default: <scenario name>_modal.h5 in the current "
+                    "directory); CSV tables next to it");
+  modal->add_option("--speeds", args.speeds,
+                    "Campbell speeds A:B:N [rpm] (default 0 .. 1.5 x the highest tracked "
+                    "standing frequency, 61 points)");
+  modal->add_option("--modes", args.modes,
+                    "standing modes per group (bending x, bending y, torsion) and Campbell "
+                    "tracks (default 6)");
+  modal->add_flag("-q,--quiet", args.quiet, "no tables on stdout");
+}
+
+/// `rubsim modal`: read the rotor, analyse, print, write HDF5 and CSV.
+int modal_command(const ModalArgs& args) {
+  rubsim::ModalSettings settings;
+  settings.modes = args.modes;
+  if (args.modes < 1) throw InputError("--modes must be >= 1, got " + std::to_string(args.modes));
+  if (!args.speeds.empty()) {
+    try {
+      settings.speeds_rpm = rubsim::parse_speed_range(args.speeds);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
+  const std::string text = rubsim::read_scenario_text(args.scenario);
+  const rubsim::RotorScenario rotor = rubsim::parse_rotor_scenario(text, args.scenario);
+  const std::string output =
+      args.output.empty() ? rubsim::default_modal_output_path(args.scenario) : args.output;
+  {
+    std::ofstream probe(output, std::ios::app | std::ios::binary);
+    if (!probe) throw InputError("cannot write the output file '" + output + "'");
+  }
+  const rubsim::ModalResult result = rubsim::analyse_modal(rotor, settings);
+  if (!args.quiet) rubsim::print_modal(std::cout, rotor, result);
+  rubsim::write_modal(output, rotor, result, text);
+  if (!args.quiet)
+    std::cout << "\noutput: " << output << ", " << rubsim::campbell_csv_path(output) << ", "
+              << rubsim::standing_csv_path(output) << "\n";
+  return kExitOk;
+}
+
 int fail(int code, const std::string& message) {
   std::cerr << "rubsim: error: " << message << std::endl;
   return code;
@@ -99,6 +156,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   RunArgs run_args;
   add_run_command(app, run_args);
+  ModalArgs modal_args;
+  add_modal_command(app, modal_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -112,6 +171,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("run")) return run_command(run_args);
+    if (app.got_subcommand("modal")) return modal_command(modal_args);
   } catch (const rubsim::ScenarioError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const InputError& e) {

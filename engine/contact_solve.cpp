@@ -6,6 +6,7 @@
 //        q <- q + T(q) Mhat^-1 W P         (one projection step with this step's G and W)
 //        P: the position multipliers [kg m], La_position in Data
 #include <Eigen/Geometry>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -52,15 +53,16 @@ void solve_contacts(const Model& model, Data& data) {
   for (const ContactBlock& block : data.problem.blocks)
     if (!block.active) data.La.segment(block.offset, block.size).setZero();
   st.solve = solve_prox(data.problem, o.prox, data.La, data.prox);  // (S6)
-  if (st.solve.status != SolveStatus::kConverged && o.policy == NonConvergencePolicy::kRetry) {
-    ProxOptions retry = o.prox;
-    retry.method = o.prox.method == ProxMethod::kGaussSeidel ? ProxMethod::kJacobi
-                                                             : ProxMethod::kGaussSeidel;
-    retry.alpha = std::min(retry.alpha, 1.0);
-    retry.max_iterations = 10 * o.prox.max_iterations;
-    const int before = st.solve.iterations;
-    st.solve = solve_prox(data.problem, retry, data.La, data.prox);
-    st.solve.iterations += before;
+  if (st.solve.status == SolveStatus::kMaxIterations && o.policy == NonConvergencePolicy::kRetry) {
+    // Retry with Alart-Curnier Newton from the prox iterate, at the prox law tolerance.
+    NewtonOptions newton;
+    newton.tol_fclib = 0.0;
+    newton.tol_residual = o.prox.tol_residual;
+    if (!data.newton) data.newton = std::make_unique<NewtonWorkspace>();
+    const NewtonStats ns = solve_newton(data.problem, newton, data.La, *data.newton);
+    st.solve.status = ns.status;
+    st.solve.iterations += ns.iterations;
+    st.solve.residual = ns.residual;
     st.retried = true;
   }
   RunStats& run = data.run_stats;

@@ -6,9 +6,11 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "contacts/contact_problem.h"
+#include "contacts/newton_solver.h"
 #include "contacts/prox_solver.h"
 #include "engine/factor.h"
 #include "engine/model.h"
@@ -123,6 +125,9 @@ struct Data {
   Eigen::VectorXd La;                    ///< m impulses of the last step [N s] (warm start)
   Eigen::VectorXd La_position;           ///< m position-correction multipliers
   ProxWorkspace prox;
+  /// Workspace of the kRetry policy's Newton solver, created on its first use (SparseLU is not
+  /// movable, so it is held by pointer).
+  std::unique_ptr<NewtonWorkspace> newton;
   // Position correction (S9) swaps these in for problem.blocks and problem.b.
   std::vector<ContactBlock> blocks_position;
   Eigen::VectorXd b_position;

@@ -132,7 +132,8 @@ enum class DelassusMethod {
 enum class NonConvergencePolicy {
   kWarn,    ///< keep the last iterate, count the step in the statistics (a diverged solve,
             ///< non-finite La, throws SolverError under every policy)
-  kRetry,   ///< retry once with Jacobi <-> Gauss-Seidel and 10x the iterations, then warn
+  kRetry,   ///< retry with the semi-smooth Newton solver (contacts/newton_solver.h, from the
+            ///< prox iterate), then warn; the retry allocates (sparse LU)
   kStop,    ///< throw rubsim::SolverError with the statistics
 };
 

@@ -104,3 +104,19 @@ TEST_CASE("non-convergence is a reported status, the stop policy throws with sta
                         Contains("iterations") && Contains("residual"));
   }
 }
+
+TEST_CASE("retry policy: a step the prox solver leaves unconverged is finished by Newton",
+          "[engine][policy]") {
+  Options o;
+  o.dt = 1e-3;
+  o.prox.max_iterations = 2;
+  o.prox.tol_La = o.prox.tol_residual = 1e-12;
+  o.policy = NonConvergencePolicy::kRetry;
+  const Model model = test::ball_column(20, 0.3, o);
+  Data data = make_data(model);
+  for (int k = 0; k < 50; ++k) step(model, data);
+  CHECK(data.run_stats.nonconverged_steps == 0);
+  CHECK(data.step_stats.retried);
+  // Statics of the column: the bottom contact carries the whole weight.
+  CHECK(data.La(0) / o.dt == Approx(20 * 0.1 * test::kG).epsilon(1e-6));
+}
