@@ -20,8 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadPerRpm = kPi / 30.0;
-/// Standing modes below this [rad/s] are rigid-body modes (free torsion, free-free shafts).
-constexpr double kRigidOmega = 1e-3;
+/// Standing modes below this [rad/s] are rigid-body modes (free torsion, free-free shafts; their
+/// computed omega is round-off, ~1e-3 rad/s).
+constexpr double kRigidOmega = 0.1;
 
 double hz(double omega) { return omega / (2.0 * kPi); }
 

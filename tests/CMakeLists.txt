@@ -20,6 +20,10 @@ endfunction()
 add_library(rubsim_test_support STATIC support/models.cpp)
 target_link_libraries(rubsim_test_support PUBLIC rubsim_engine PRIVATE rubsim_flags)
 
+# The process-wide allocation counter (tests/support/malloc_counter.h): one per executable.
+add_library(rubsim_malloc_counter OBJECT support/malloc_counter.cpp)
+target_link_libraries(rubsim_malloc_counter PRIVATE rubsim_flags)
+
 add_subdirectory(contacts)
 add_subdirectory(engine)
 add_subdirectory(elements)

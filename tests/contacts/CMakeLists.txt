@@ -24,3 +24,5 @@ rubsim_add_test(test_contacts_regularised SOURCES test_regularised.cpp
                 LIBS rubsim_contacts rubsim_elements)
 rubsim_add_test(test_contacts_regularised_alloc SOURCES test_regularised_no_malloc.cpp
                 LIBS rubsim_contacts)
+
+target_sources(test_contacts_regularised_alloc PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)

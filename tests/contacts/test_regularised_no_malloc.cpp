@@ -1,7 +1,8 @@
 // The regularised contact runs inside the step (compute_h, (S2)): no heap allocation after the
-// first step, with Hunt-Crossley contacts closed and sliding. This executable holds its own malloc
-// override (one per process), copied from tests/engine/test_step.cpp.
+// first step, with Hunt-Crossley contacts closed and sliding.
 #include <catch2/catch.hpp>
+
+#include "tests/support/malloc_counter.h"
 #include <cstdlib>
 
 #include "contacts/regularised.h"
@@ -9,16 +10,6 @@
 #include "engine/step.h"
 #include "tests/support/models.h"
 
-// Counts every malloc of the process (Eigen, std::vector, CHOLMOD/UMFPACK alike) while armed.
-extern "C" void* __libc_malloc(size_t size);
-namespace {
-bool g_count_mallocs = false;
-long g_mallocs = 0;
-}  // namespace
-extern "C" void* malloc(size_t size) {
-  if (g_count_mallocs) ++g_mallocs;
-  return __libc_malloc(size);
-}
 
 using namespace rubsim;
 
@@ -61,8 +52,7 @@ TEST_CASE("no heap allocation inside a step with Hunt-Crossley contacts",
     REQUIRE(ball != nullptr);
     step(model, data);
     int closed_rub = 0, closed_ball = 0;
-    g_mallocs = 0;
-    g_count_mallocs = true;
+    test::count_mallocs(true);
     Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on its own allocations
     for (int k = 0; k < 3000; ++k) {
       step(model, data);
@@ -70,8 +60,8 @@ TEST_CASE("no heap allocation inside a step with Hunt-Crossley contacts",
       closed_ball += ball->state(model, data).closed ? 1 : 0;
     }
     Eigen::internal::set_is_malloc_allowed(true);
-    g_count_mallocs = false;
-    CHECK(g_mallocs == 0);
+    test::count_mallocs(false);
+    CHECK(test::malloc_count() == 0);
     CHECK(closed_rub > 2000);  // the contacts really carried load during the checked steps
     CHECK(closed_ball > 2000);
     CHECK(data.u.allFinite());

@@ -2,3 +2,5 @@
 rubsim_add_test(test_h5_series SOURCES test_h5_series.cpp LIBS rubsim_h5)
 rubsim_add_test(test_engine SOURCES test_step.cpp test_model.cpp test_linear_body.cpp test_time_function.cpp
                 LIBS rubsim_test_support)
+
+target_sources(test_engine PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)

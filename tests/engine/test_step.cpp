@@ -1,8 +1,11 @@
 // The step pipeline: no allocation after the first step, dense and sparse Delassus paths give the
 // same step, Gauss-Seidel and Jacobi agree, the three integrators converge to one solution.
 #include <catch2/catch.hpp>
+
+#include "tests/support/malloc_counter.h"
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "engine/data.h"
 #include "engine/stages.h"
@@ -10,16 +13,6 @@
 #include "tests/support/models.h"
 #include "tests/support/tolerances.h"
 
-// Counts every malloc of the process (Eigen, std::vector, CHOLMOD/UMFPACK alike) while armed.
-extern "C" void* __libc_malloc(size_t size);
-namespace {
-bool g_count_mallocs = false;
-long g_mallocs = 0;
-}  // namespace
-extern "C" void* malloc(size_t size) {
-  if (g_count_mallocs) ++g_mallocs;
-  return __libc_malloc(size);
-}
 
 using namespace rubsim;
 
@@ -48,16 +41,15 @@ TEST_CASE("no heap allocation inside a step after the first", "[engine][alloc]")
       Data data = make_data(model);
       step(model, data);
       int active_max = 0;
-      g_mallocs = 0;
-      g_count_mallocs = true;
+      test::count_mallocs(true);
       Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on its own allocations
       for (int k = 0; k < 3000; ++k) {
         step(model, data);
         active_max = std::max(active_max, data.step_stats.active_contacts);
       }
       Eigen::internal::set_is_malloc_allowed(true);
-      g_count_mallocs = false;
-      CHECK(g_mallocs == 0);
+      test::count_mallocs(false);
+      CHECK(test::malloc_count() == 0);
       CHECK(active_max >= 3);  // the contacts really closed during the checked steps
       CHECK(data.u.allFinite());
     }
@@ -127,4 +119,15 @@ TEST_CASE("the three integrators converge to the same solution as dt shrinks", "
     CHECK(order >= tol::kMinOrder);
     CHECK(err[2] <= tol::kIntegratorAgreement);
   }
+}
+
+TEST_CASE("the allocation counter sees malloc, calloc and realloc", "[engine][alloc]") {
+  test::count_mallocs(true);
+  std::vector<double> v(100);
+  void* p = std::calloc(4, 8);
+  p = std::realloc(p, 64);
+  test::count_mallocs(false);
+  std::free(p);
+  CHECK(test::malloc_count() >= 3);
+  CHECK(v.size() == 100);
 }

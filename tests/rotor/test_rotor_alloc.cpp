@@ -1,25 +1,15 @@
 // No heap allocation inside a step after the first for models with a rotor (full FE and
 // Craig-Bampton): spinning linear body (UMFPACK LU of the unsymmetric Mhat), spin-locked
 // unbalance and exciter force elements, the ring contact with friction, an ExternalLoad.
-// This translation unit holds the test executable's only malloc override (pattern of
-// tests/engine/test_step.cpp).
 #include <catch2/catch.hpp>
+
+#include "tests/support/malloc_counter.h"
 #include <cstdlib>
 
 #include "engine/data.h"
 #include "engine/step.h"
 #include "rotor/rig_models.h"
 
-// Counts every malloc of the process (Eigen, std::vector, CHOLMOD/UMFPACK alike) while armed.
-extern "C" void* __libc_malloc(size_t size);
-namespace {
-bool g_count_mallocs = false;
-long g_mallocs = 0;
-}  // namespace
-extern "C" void* malloc(size_t size) {
-  if (g_count_mallocs) ++g_mallocs;
-  return __libc_malloc(size);
-}
 
 using namespace rubsim;
 namespace rr = rubsim::rotor;
@@ -39,16 +29,15 @@ TEST_CASE("rotor element: no heap allocation inside a step after the first", "[r
     Data data = make_data(rig.model);
     step(rig.model, data);
     long active = 0;
-    g_mallocs = 0;
-    g_count_mallocs = true;
+    test::count_mallocs(true);
     Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on its own allocations
     for (int k = 0; k < 2000; ++k) {
       step(rig.model, data);
       active += data.step_stats.active_contacts;
     }
     Eigen::internal::set_is_malloc_allowed(true);
-    g_count_mallocs = false;
-    CHECK(g_mallocs == 0);
+    test::count_mallocs(false);
+    CHECK(test::malloc_count() == 0);
     CHECK(active > 0);  // the ring contact really closed during the counted steps
     CHECK(data.u.allFinite());
     CHECK(data.run_stats.factorisations == 1);
