@@ -26,6 +26,7 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
     output->write(model, data);
     ++summary.output_rows;
   }
+  if (options.observer) options.observer(model, data);
   const long n_steps = std::lround((o.t_end - data.t) / o.dt);
   const long flush_every = std::max(1L, std::lround(o.flush_interval / o.dt));
   auto last_progress = start;
@@ -40,9 +41,12 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
       if (output) output->flush();
       throw std::runtime_error(msg.str());
     }
-    if (output && k % model.output_every == 0) {
-      output->write(model, data);
-      ++summary.output_rows;
+    if (model.output_every > 0 && k % model.output_every == 0) {
+      if (output) {
+        output->write(model, data);
+        ++summary.output_rows;
+      }
+      if (options.observer) options.observer(model, data);
     }
     if (output && k % flush_every == 0) output->flush();
     if (options.progress) {

@@ -2,6 +2,7 @@
 // file every flush_interval of simulated time, reports progress on stderr, returns a summary.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "engine/data.h"
@@ -13,6 +14,9 @@ struct RunOptions {
   std::string output_path;          ///< HDF5 file; empty: no file
   bool progress = false;            ///< progress lines on stderr
   double progress_interval = 2.0;   ///< wall-clock seconds between progress lines
+  /// Called at t0 and after every output interval (also without a file), with the state after
+  /// the step: for post-processing in memory (rub-state histories, custom observers).
+  std::function<void(const Model&, const Data&)> observer;
 };
 
 /// Totals of a run, printed at its end.

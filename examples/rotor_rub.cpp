@@ -19,6 +19,7 @@
 #include "engine/data.h"
 #include "engine/simulate.h"
 #include "rotor/rig_models.h"
+#include "rotor/rub_state.h"
 
 using namespace rubsim;
 namespace rr = rubsim::rotor;
@@ -55,12 +56,30 @@ int main(int argc, char** argv) {
                       std::to_string(t_load) + " s, fixed ring");
     const Model model = b.build();
 
-    // Run with HDF5 output and a summary.
+    // Run with HDF5 output; an observer records the rotor centre at the auxiliary bearing (its
+    // node frame relative to the ring), the spin angle and the contact force for the rub-state
+    // classification, revolution by revolution.
     Data data = make_data(model);
+    rr::RubHistory history;
+    history.delta0 = rig.ring_radius - rig.disk_radius;
+    const int disk_frame = rr::node_frame(rig.handle, rig.nodes.auxiliary_bearing_disk);
+    const int row = model.contact_row[static_cast<size_t>(rig.contact)];
     RunOptions run;
     run.output_path = path;
+    run.observer = [&](const Model& m, const Data& d) {
+      const Eigen::Vector3d r = d.frames[static_cast<size_t>(disk_frame)].r -
+                                d.frames[static_cast<size_t>(rig.ring_frame)].r;
+      history.t.push_back(d.t);
+      history.x.push_back(r.x());
+      history.y.push_back(r.y());
+      history.gamma.push_back(Omega * d.t);
+      history.contact.push_back(d.active[static_cast<size_t>(rig.contact)]);
+      history.la_N.push_back(d.La(row) / m.options.dt);
+    };
     const RunSummary summary = simulate(model, data, run);
     std::printf("%s", format_summary(summary).c_str());
+    const rr::RubClassification rub = rr::classify_rub(history);
+    std::printf("rub state:\n%s", rr::format_rub_summary(rub.summary).c_str());
     std::printf("output: %s\n", path.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -1,5 +1,5 @@
 # tests of app/: the scenario reader and the `rubsim` program.
-rubsim_add_test(test_app SOURCES test_scenario.cpp LIBS rubsim_app_lib rubsim_test_support)
+rubsim_add_test(test_app SOURCES test_scenario.cpp test_modal.cpp LIBS rubsim_app_lib rubsim_test_support)
 target_compile_definitions(test_app PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
                            RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_app rubsim)
@@ -18,3 +18,11 @@ endforeach()
 add_test(NAME example_rotor_rub
          COMMAND example_rotor_rub ${CMAKE_BINARY_DIR}/examples/rotor_rub_ci.h5 0.2 0.4)
 set_tests_properties(example_rotor_rub PROPERTIES LABELS example TIMEOUT 300)
+
+# `rubsim modal` on the rig scenarios (they also run above, as 0.05 s time simulations).
+foreach(rig rig12 rig40)
+  add_test(NAME modal_${rig}
+           COMMAND rubsim modal ${PROJECT_SOURCE_DIR}/examples/${rig}.yaml
+                   -o ${CMAKE_BINARY_DIR}/examples/${rig}_modal.h5 --quiet)
+  set_tests_properties(modal_${rig} PROPERTIES TIMEOUT 120 LABELS example)
+endforeach()
