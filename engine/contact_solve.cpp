@@ -6,10 +6,12 @@
 //        q <- q + T(q) Mhat^-1 W P         (one projection step with this step's G and W)
 //        P: the position multipliers [kg m], La_position in Data
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <utility>
 
+#include "contacts/fclib_io.h"
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -70,6 +72,14 @@ void solve_contacts(const Model& model, Data& data) {
   run.max_solver_iterations = std::max(run.max_solver_iterations, st.solve.iterations);
   if (st.solve.status != SolveStatus::kConverged) {
     ++run.nonconverged_steps;
+    if (!o.dump_unconverged.empty() && run.dumps < o.max_dumps) {
+      // A hard problem becomes a regression test: fclib layout, replayable with
+      // read_fclib_problem (allocates; only on failing steps).
+      char name[32];
+      std::snprintf(name, sizeof(name), "step%06ld.hdf5", run.steps + 1);
+      write_fclib_local(o.dump_unconverged + name, data.problem, describe(data, st.solve));
+      ++run.dumps;
+    }
     if (o.policy == NonConvergencePolicy::kStop || st.solve.status == SolveStatus::kDiverged)
       throw SolverError(describe(data, st.solve));
   }

@@ -94,6 +94,7 @@ struct RunStats {
   int max_solver_iterations = 0;
   long nonconverged_steps = 0;
   long nonconverged_corrections = 0;  ///< (S9) position solves that did not converge
+  int dumps = 0;                      ///< contact problems written (Options::dump_unconverged)
   long factorisations = 0;
   double max_penetration = 0.0;
   double max_joint_violation = 0.0;

@@ -151,6 +151,11 @@ struct Options {
   DelassusMethod delassus = DelassusMethod::kSparse;
   ProxOptions prox;
   NonConvergencePolicy policy = NonConvergencePolicy::kWarn;
+  /// Path prefix for dumping the contact problems of steps that stay unconverged (after the
+  /// policy), in the fclib local layout (contacts/fclib_io.h), e.g. "out/hard-" gives
+  /// out/hard-step000123.hdf5; empty: off. At most `max_dumps` files per run.
+  std::string dump_unconverged;
+  int max_dumps = 10;
   bool position_correction = true;    ///< (S9) project closed contacts and joints onto g >= 0, g_B = 0
   double gap_stabilisation = 1.0;     ///< factor on min(g_N, 0)/dt in the normal law [-], in [0, 1]
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< [m/s^2]

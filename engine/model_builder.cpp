@@ -194,6 +194,7 @@ void validate(const Options& o) {
       opt("output interval " + num(o.output_interval) + " s is not an integer multiple of the step " +
           num(o.dt) + " s");
   }
+  if (o.max_dumps < 0) opt("max_dumps must be >= 0, got " + std::to_string(o.max_dumps));
   if (!(o.flush_interval > 0.0)) opt("flush interval must be > 0 s, got " + num(o.flush_interval));
   if (!o.gravity.allFinite()) opt("gravity must be finite");
   try {

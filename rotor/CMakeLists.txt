@@ -16,6 +16,7 @@ target_link_libraries(rubsim_rotor PUBLIC Eigen3::Eigen PRIVATE rubsim_flags)
 add_library(rubsim_rotor_element
   rotor_element.cpp
   rig_models.cpp
+  rub_scenarios.cpp
 )
 target_link_libraries(rubsim_rotor_element PUBLIC rubsim_rotor rubsim_engine rubsim_contacts
                       rubsim_elements PRIVATE rubsim_flags)

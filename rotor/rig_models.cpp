@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "contacts/contact_elements.h"
+#include "elements/elements.h"
 #include "engine/model_builder.h"
 
 namespace rubsim::rotor {
@@ -73,8 +74,42 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
   // The auxiliary bearing: a fixed ring around the auxiliary-bearing disk.
   r.disk_radius = 0.5 * rig.auxiliary_bearing_disk.outer_diameter;
   r.ring_radius = r.disk_radius + o.clearance;
-  if (o.ring) {
+  if (o.ring && o.ring_support == RingSupport::kMounted) {
+    require(o.ring_mass > 0.0 && std::isfinite(o.ring_mass), "ring mass must be > 0 kg",
+            o.ring_mass, "kg");
+    require(o.ring_inertia > 0.0 && std::isfinite(o.ring_inertia), "ring inertia must be > 0 kg m^2",
+            o.ring_inertia, "kg m^2");
+    require(o.ring_k > 0.0 && std::isfinite(o.ring_k), "ring mount stiffness must be > 0 N/m",
+            o.ring_k, "N/m");
+    require(o.ring_d >= 0.0 && std::isfinite(o.ring_d), "ring mount damping must be >= 0 N s/m",
+            o.ring_d, "N s/m");
+    require(o.ring_mount_arm > 0.0 && std::isfinite(o.ring_mount_arm),
+            "ring mount arm must be > 0 m", o.ring_mount_arm, "m");
+    const double z = rig.auxiliary_bearing_disk.z;
+    const double a = o.ring_mount_arm;
+    const double L = 1.0;  // unstretched spring length [m]: (a small) linear x / y springs
+    r.ring_body = b.add_planar_body("ring", o.ring_mass, o.ring_inertia, Eigen::Vector3d::Zero());
+    b.set_body_gravity(r.ring_body, false);
+    r.ring_frame = b.add_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, z));
+    struct Mount {
+      const char* name;
+      Eigen::Vector3d on_ring, on_ground;
+    };
+    const Mount mounts[] = {
+        {"ring/mount x+", {0.0, a, z}, {L, a, z}},
+        {"ring/mount x-", {0.0, -a, z}, {L, -a, z}},
+        {"ring/mount y+", {a, 0.0, z}, {a, L, z}},
+        {"ring/mount y-", {-a, 0.0, z}, {-a, L, z}},
+    };
+    for (const Mount& m : mounts) {
+      const int on_ring = b.add_frame(std::string(m.name) + "/ring", r.ring_body, m.on_ring);
+      const int on_ground = b.add_frame(std::string(m.name) + "/ground", -1, m.on_ground);
+      add_spring_damper(b, m.name, on_ground, on_ring, 0.5 * o.ring_k, 0.5 * o.ring_d, L);
+    }
+  } else if (o.ring) {
     r.ring_frame = b.add_frame("ring", -1, Eigen::Vector3d(0.0, 0.0, rig.auxiliary_bearing_disk.z));
+  }
+  if (o.ring) {
     r.contact = add_ring_contact(b, "rub", node_frame(r.handle, r.nodes.auxiliary_bearing_disk),
                                  r.ring_frame, r.disk_radius, r.ring_radius, o.friction, o.mu, o.e);
   }

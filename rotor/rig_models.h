@@ -3,11 +3,16 @@
 // torsional coupling, with the auxiliary bearing as a fixed ring around the auxiliary-bearing
 // disk (circle-in-circle contact, clearance 0.3 mm [T 3.1]) and the magnetic-bearing exciter as a
 // spin-locked rotating load at the magnetic-bearing disk (U3), optionally a sudden unbalance.
-// "Without control" in [T 4]: the ring is fixed (held concentric). Parameters [T] does not give
-// (friction, restitution, drive coupling, exciter amplitude) are chosen in rotor/README.md.
+// "Without control" in [T 4]: the ring is held concentric, either fixed to ground (RingSupport::
+// kFixed, the default) or as a planar rigid body on a stiff, damped mount to ground
+// (RingSupport::kMounted: [T 4.2.2] "the rotor deflection is extraordinary high because of the
+// high contact force compared to the stiffness of the auxiliary bearing in this assembly", so the
+// ring yields). Parameters [T] does not give (friction, restitution, drive coupling, exciter
+// amplitude, ring mass and mount) are chosen in rotor/README.md.
 //
-// Names in the Model: body "rotor", node frames "rotor/node<i>", ring frame "ring" (ground),
-// contact "rub", force elements "rotor/unbalance" (disks), "exciter", "sudden unbalance".
+// Names in the Model: body "rotor", node frames "rotor/node<i>", ring frame "ring" (ground) or,
+// mounted, body "ring" with its contact frame "ring/plane" and the four mount spring-dampers
+// "ring/mount x+", "ring/mount x-", "ring/mount y+", "ring/mount y-", contact "rub", force elements "rotor/unbalance" (disks), "exciter", "sudden unbalance".
 #pragma once
 
 #include <string>
@@ -23,6 +28,12 @@ namespace rubsim::rotor {
 
 /// Constant speed profile Omega(t) = Omega [rad/s].
 TimeFunction constant_speed(double Omega);
+
+/// Support of the auxiliary-bearing ring "without control".
+enum class RingSupport {
+  kFixed,    ///< ground frame (rigid, held concentric)
+  kMounted,  ///< planar rigid body on a stiff, damped isotropic mount to ground
+};
 
 /// Options of the rig scenarios. Defaults: 500 rpm, fixed ring, no excitation.
 struct RigModelOptions {
@@ -40,6 +51,21 @@ struct RigModelOptions {
   double load_order = 1.0;    ///< Phi = order gamma + phase (1: synchronous)
   double unbalance = 0.0;     ///< sudden unbalance m e [kg m] at the big disk
   double unbalance_on = 1.0;  ///< its switch-on time [s]
+  /// Ring support; kMounted: the ring body of mass ring_mass, inertia ring_inertia (about its
+  /// axis) on four spring-dampers to ground in the ring plane, two along x attached at (0, +-a)
+  /// and two along y attached at (+-a, 0) of the ring (a = ring_mount_arm), each k/2, d/2 and
+  /// unstretched at 1 m length: to first order an isotropic translational stiffness ring_k and
+  /// damping ring_d in x and y, a rotational stiffness 2 ring_k a^2 and damping 2 ring_d a^2 (the
+  /// housing is clamped: the friction torque turns it only elastically).
+  RingSupport ring_support = RingSupport::kFixed;
+  double ring_mass = 2.0;        ///< [kg] ring + housing (chosen: steel ring 80.6/110 mm x 20 mm
+                                 ///< is 0.7 kg, plus its share of housing and linkage)
+  double ring_inertia = 4.6e-3;  ///< [kg m^2] m (R_i^2 + R_o^2) / 2 of that ring
+  double ring_k = 1.6e7;         ///< mount stiffness [N/m] ([T 4.2.5]: 0.5 mm deflection at
+                                 ///< 3200 N with a 0.3 mm gap: k = 3200 N / 0.2 mm)
+  double ring_d = 570.0;         ///< mount damping [N s/m] (5 % of critical with ring_mass:
+                                 ///< 2 zeta sqrt(k m); mount mode 450 Hz)
+  double ring_mount_arm = 0.04;  ///< a [m], attachment radius of the mount springs
   double k_drive = 5000.0;    ///< drive coupling stiffness c_K [N m/rad] (chosen)
   double d_drive = 2.0;       ///< drive coupling damping d_K [N m s/rad] (chosen)
   int cb_bending = 0;         ///< > 0: Craig-Bampton model with this many
@@ -53,7 +79,9 @@ struct RigModel {
   Rotor rotor;  ///< the FE rotor (with the drive coupling as a torsion bearing)
   RigNodes nodes;
   RotorHandle handle;        ///< body "rotor", node frames, coordinates
-  int ring_frame = -1;       ///< ground frame of the ring, -1 without ring
+  int ring_frame = -1;       ///< contact frame of the ring (ground or on the ring body), -1
+                             ///< without ring
+  int ring_body = -1;        ///< the ring body (kMounted), else -1
   int contact = -1;          ///< the rub contact, -1 without ring
   double disk_radius = 0.0;  ///< auxiliary-bearing disk radius [m]
   double ring_radius = 0.0;  ///< ring inner radius [m]

@@ -12,6 +12,7 @@ function(rubsim_add_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 rubsim_flags ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     RUBSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RUBSIM_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     RUBSIM_FCLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/fclib")
   catch_discover_tests(${name} PROPERTIES TIMEOUT 600)
 endfunction()
@@ -31,3 +32,4 @@ add_subdirectory(physics)
 add_subdirectory(rotor)
 add_subdirectory(controller)
 add_subdirectory(app)
+add_subdirectory(scripts)

@@ -1,6 +1,7 @@
 // Model building: layout, and bad input gives one clear error naming the element and quantity.
 #include <catch2/catch.hpp>
 
+#include "contacts/fclib_io.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
 #include "engine/step.h"
@@ -119,4 +120,34 @@ TEST_CASE("retry policy: a step the prox solver leaves unconverged is finished b
   CHECK(data.step_stats.retried);
   // Statics of the column: the bottom contact carries the whole weight.
   CHECK(data.La(0) / o.dt == Approx(20 * 0.1 * test::kG).epsilon(1e-6));
+}
+
+TEST_CASE("unconverged steps are dumped as fclib problems and replay to the same problem",
+          "[engine][policy][fclib]") {
+  Options o;
+  o.dt = 1e-3;
+  o.prox.max_iterations = 2;
+  o.prox.tol_La = o.prox.tol_residual = 1e-12;
+  const std::string prefix = std::string(RUBSIM_BINARY_DIR) + "/dump-column-";
+  o.dump_unconverged = prefix;
+  o.max_dumps = 2;
+  const Model model = test::ball_column(10, 0.3, o);
+  Data data = make_data(model);
+  step(model, data);
+  REQUIRE(data.run_stats.nonconverged_steps == 1);
+  REQUIRE(data.run_stats.dumps == 1);
+  const ContactProblem replay = read_fclib_problem(prefix + "step000001.hdf5");
+  CHECK(Eigen::MatrixXd(replay.G).isApprox(Eigen::MatrixXd(data.problem.G), 1e-15));
+  CHECK(replay.b.isApprox(data.problem.b, 1e-15));
+  REQUIRE(replay.blocks.size() == data.problem.blocks.size());
+  // Solved to convergence, the replay gives the column's statics: the bottom carries 10 m g.
+  ProxOptions tight;
+  tight.max_iterations = 100000;
+  Eigen::VectorXd La = Eigen::VectorXd::Zero(replay.rows());
+  ProxWorkspace work;
+  work.resize(replay.rows());
+  CHECK(solve_prox(replay, tight, La, work).status == SolveStatus::kConverged);
+  CHECK(La(0) / o.dt == Approx(10 * 0.1 * test::kG).epsilon(1e-6));
+  for (int k = 0; k < 5; ++k) step(model, data);
+  CHECK(data.run_stats.dumps == 2);  // capped by max_dumps
 }
