@@ -119,7 +119,7 @@ def main(argv=None):
                 r = red[w][key]
                 rows.append((name, w, fmt(sa["windows"][w][key], unit),
                              fmt(sb["windows"][w][key], unit),
-                             "n/a" if r is None else "%.1f %%" % r))
+                             "n/a" if r is None else "%.1f %%" % (r if round(r, 1) != 0 else 0.0)))
         widths = [max(len(r[i]) for r in rows) for i in range(5)]
         print("A: %s  (%s, deflection: %s)" % (sa["file"], sa["contact"], sa["deflection_from"]))
         print("B: %s  (%s, deflection: %s)" % (sb["file"], sb["contact"], sb["deflection_from"]))
