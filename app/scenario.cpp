@@ -168,8 +168,8 @@ class ScenarioReader {
       const MapReader m = top.sub("options", "options");
       options_mark = m.mark();
       m.allow({"dt", "t_end", "t0", "integrator", "theta", "gamma", "delassus", "solver", "policy",
-               "position_correction", "gap_stabilisation", "gravity", "output_interval",
-               "flush_interval"},
+               "position_correction", "gap_stabilisation", "g_tol", "gravity", "output_interval",
+               "flush_interval", "refactor_tolerance", "dump_unconverged", "max_dumps"},
               "options");
       o.dt = m.number("dt", "s", o.dt);
       o.t_end = m.number("t_end", "s", o.t_end);
@@ -210,6 +210,10 @@ class ScenarioReader {
       o.gravity = m.vector3("gravity", "m/s^2", o.gravity);
       o.output_interval = m.number("output_interval", "s", o.output_interval);
       o.flush_interval = m.number("flush_interval", "s", o.flush_interval);
+      o.g_tol = m.number("g_tol", "m", o.g_tol);
+      o.refactor_tolerance = m.number("refactor_tolerance", "-", o.refactor_tolerance);
+      if (m.has("dump_unconverged")) o.dump_unconverged = m.text("dump_unconverged");
+      o.max_dumps = m.integer("max_dumps", o.max_dumps);
       dt_mark_ = m.key_mark("dt");
       output_mark_ = m.has("output_interval") ? m.key_mark("output_interval") : dt_mark_;
     }
