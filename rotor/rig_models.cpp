@@ -85,21 +85,21 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
             o.ring_d, "N s/m");
     require(o.ring_mount_arm > 0.0 && std::isfinite(o.ring_mount_arm),
             "ring mount arm must be > 0 m", o.ring_mount_arm, "m");
-    const double z = rig.auxiliary_bearing_disk.z;
+    const double zr = rig.auxiliary_bearing_disk.z;
     const double a = o.ring_mount_arm;
     const double L = 1.0;  // unstretched spring length [m]: (a small) linear x / y springs
     r.ring_body = b.add_planar_body("ring", o.ring_mass, o.ring_inertia, Eigen::Vector3d::Zero());
     b.set_body_gravity(r.ring_body, false);
-    r.ring_frame = b.add_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, z));
+    r.ring_frame = b.add_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, zr));
     struct Mount {
       const char* name;
       Eigen::Vector3d on_ring, on_ground;
     };
     const Mount mounts[] = {
-        {"ring/mount x+", {0.0, a, z}, {L, a, z}},
-        {"ring/mount x-", {0.0, -a, z}, {L, -a, z}},
-        {"ring/mount y+", {a, 0.0, z}, {a, L, z}},
-        {"ring/mount y-", {-a, 0.0, z}, {-a, L, z}},
+        {"ring/mount x+", {0.0, a, zr}, {L, a, zr}},
+        {"ring/mount x-", {0.0, -a, zr}, {L, -a, zr}},
+        {"ring/mount y+", {a, 0.0, zr}, {a, L, zr}},
+        {"ring/mount y-", {-a, 0.0, zr}, {-a, L, zr}},
     };
     for (const Mount& m : mounts) {
       const int on_ring = b.add_frame(std::string(m.name) + "/ring", r.ring_body, m.on_ring);

@@ -9,14 +9,6 @@
 namespace rubsim::rotor {
 namespace {
 
-TimeFunction step_at(double t0) {
-  TimeFunction f;
-  f.kind = TimeFunctionKind::kStep;
-  f.a = 1.0;
-  f.t0 = t0;
-  return f;
-}
-
 TimeFunction pulse_at(double t0, double T) {
   TimeFunction f;
   f.kind = TimeFunctionKind::kPulse;

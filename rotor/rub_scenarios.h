@@ -9,7 +9,7 @@
 // Chosen parameters (rotor/README.md, "Uncontrolled rub scenarios", gives the reasons):
 //   friction mu = 0.3 on the 12 mm rig (dry, "no lubrication at all ... very high friction"
 //   [T 4.2.1, 4.2.5]), mu = 0.2 on the 40 mm rig (RigModelOptions default); e = 0; ring mount
-//   k = 1.6e7 N/m, d = 570 N s/m, ring 2 kg; dt = 1e-4 s, output (and history) every step.
+//   k = 1.6e7 N/m, d = 570 N s/m, ring 2 kg; dt = 1e-5 s, output (and history) every step.
 #pragma once
 
 #include <functional>
@@ -34,7 +34,8 @@ enum class RubScenarioKind {
 struct RubScenarioOptions {
   double t_load = 1.0;  ///< excitation switch-on [s] ([T]: 1.0 s)
   double t_end = 0.0;   ///< end of the run [s]; <= 0: t_load + 1.0 s
-  double dt = 1e-4;     ///< step [s]
+  double dt = 1e-5;     ///< step [s]: 1e-4 s makes the mounted ring unstable (the mount
+                        ///< springs are explicit in the scheme; ring rotation mode 530 Hz)
   /// Ring support; kMounted is the scenario's, kFixed the rigid ground ring for comparison.
   RingSupport ring_support = RingSupport::kMounted;
 };

@@ -1,7 +1,7 @@
 # tests of rotor/
 rubsim_add_test(test_rotor_beam_element SOURCES test_beam_element.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_shaft SOURCES test_shaft.cpp LIBS rubsim_rotor)
-rubsim_add_test(test_rotor_modal SOURCES test_modal.cpp LIBS rubsim_rotor)
+rubsim_add_test(test_rotor_modal SOURCES test_modal.cpp test_friswell.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_rigs SOURCES test_rigs.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_linear SOURCES test_linear_rotor.cpp LIBS rubsim_rotor)
 # The rotor as an engine element; test_rotor_alloc.cpp uses the allocation counter.
@@ -12,3 +12,5 @@ rubsim_add_test(test_rotor_element
 # Rub-state classification: the kernel on synthetic orbits, and classified simulations.
 rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_sim.cpp
                 LIBS rubsim_rotor rubsim_contacts rubsim_elements)
+# Uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), short CI variants.
+rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp LIBS rubsim_rotor_element)

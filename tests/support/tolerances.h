@@ -182,6 +182,10 @@ constexpr double kRotorReductionTruncated = 1e-3;
 constexpr double kRotorRigFrequency = 0.07;
 /// Rig frequencies at 20 mm and 5 mm elements: measured <= 2.4e-7; 1e-4.
 constexpr double kRotorRigMesh = 1e-4;
+/// Friswell et al., Dynamics of Rotating Machines, Example 5.9.1 (6 elements, the book's own
+/// model) against the book's 5- to 6-digit frequencies (bending at rest and at 4000 rpm, torsion):
+/// the brief's 1e-3; measured <= 3.3e-6 (torsion 650.408 vs 650.41), i.e. the book's rounding.
+constexpr double kRotorTextbook = 1e-3;
 
 // ---- rotor element (rotor/rotor_element.h, linear_rotor.h, rig_models.h) ---------------------
 /// Dense generalised eigensolver: |lambda_reduced - lambda_full| / lambda_max for a similarity
