@@ -222,16 +222,7 @@ RotorScenario read_rotor_section(const MapReader& top) {
 
 RotorScenario parse_rotor_scenario(const std::string& text, const std::string& source_name) {
   const scenario_yaml::Source source(source_name);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    source.fail(e.mark, "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    source.fail(e.mark, "cannot parse the scenario: " + e.msg);
-  }
-  if (!root.IsDefined() || root.IsNull())
-    source.fail(YAML::Mark::null_mark(), "empty scenario: it needs a `rotor` section");
+  const YAML::Node root = scenario_yaml::load_scenario(source, text, "a `rotor` section");
   const scenario_yaml::MapReader top(source, root, "scenario");
   top.allow(scenario_yaml::scenario_sections(), "a scenario (its sections)");
   if (!top.has("rotor"))

@@ -46,16 +46,7 @@ class ScenarioReader {
       : text_(text), source_(source), overrides_(overrides) {}
 
   Model read() {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text_);
-    } catch (const YAML::ParserException& e) {
-      source_.fail(e.mark, "YAML syntax error: " + e.msg);
-    } catch (const YAML::Exception& e) {
-      source_.fail(e.mark, "cannot parse the scenario: " + e.msg);
-    }
-    if (!root.IsDefined() || root.IsNull())
-      source_.fail(YAML::Mark::null_mark(), "empty scenario: it needs at least a `bodies` section");
+    const YAML::Node root = load_scenario(source_, text_, "at least a `bodies` section");
     const MapReader top(source_, root, "scenario");
     top.allow(scenario_sections(), "a scenario (its sections)");
     read_options(top);

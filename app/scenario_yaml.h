@@ -293,5 +293,21 @@ inline const Strings& scenario_sections() {
                                 "loads",   "joints", "contacts", "rotor"};
   return sections;
 }
+/// Parses the scenario text; syntax errors and an empty file fail with the place. `needs` names
+/// what an empty scenario lacks (e.g. "at least a `bodies` section").
+inline YAML::Node load_scenario(const Source& source, const std::string& text,
+                                const std::string& needs) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    source.fail(e.mark, "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    source.fail(e.mark, "cannot parse the scenario: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull())
+    source.fail(YAML::Mark::null_mark(), "empty scenario: it needs " + needs);
+  return root;
+}
 }  // namespace scenario_yaml
 }  // namespace rubsim
