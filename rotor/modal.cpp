@@ -129,9 +129,21 @@ std::vector<ModeAtSpeed> modes_at_speed(const QuadraticProblem& p, const Eigen::
   A.topRightCorner(n, n).setIdentity();
   A.bottomLeftCorner(n, n) = -llt.solve(p.K + Omega * p.K_c);
   A.bottomRightCorner(n, n) = -llt.solve(p.D + Omega * p.G);
+  // Real Schur first; it fails for some speeds of the nominally mounted rig (a near-defective
+  // pair), then the complex Schur form of the same matrix.
+  VectorXcd lambda;
+  Eigen::MatrixXcd V;
   Eigen::EigenSolver<MatrixXd> es(A, true);
-  if (es.info() != Eigen::Success) {
-    throw std::runtime_error("campbell: eigenvalue iteration did not converge");
+  if (es.info() == Eigen::Success) {
+    lambda = es.eigenvalues();
+    V = es.eigenvectors();
+  } else {
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> ces(A.cast<cd>(), true);
+    if (ces.info() != Eigen::Success)
+      throw std::runtime_error("campbell: eigenvalue iteration did not converge at Omega = " +
+                               std::to_string(Omega) + " rad/s");
+    lambda = ces.eigenvalues();
+    V = ces.eigenvectors();
   }
   // Round-off floor: a rigid-body mode (a Jordan block at s = 0) comes out as |s| of order
   // sqrt(eps ||A||); 10 times that is not a vibration mode.
@@ -139,9 +151,9 @@ std::vector<ModeAtSpeed> modes_at_speed(const QuadraticProblem& p, const Eigen::
       10.0 * std::sqrt(std::numeric_limits<double>::epsilon() * A.lpNorm<Eigen::Infinity>());
   std::vector<ModeAtSpeed> modes;
   for (Eigen::Index j = 0; j < 2 * n; ++j) {
-    const cd s = es.eigenvalues()(j);
+    const cd s = lambda(j);
     if (!(s.imag() > omega_min) || std::abs(s) <= floor) continue;
-    const VectorXcd x = es.eigenvectors().col(j).head(n);
+    const VectorXcd x = V.col(j).head(n);
     VectorXcd v = p.P.cast<cd>() * x;
     const double nv = v.norm();
     if (nv > 0.0) v /= nv;

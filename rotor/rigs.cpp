@@ -30,7 +30,7 @@ RigData common_40mm_12mm() {
   r.k_bearing = 3.4e7;
   r.k_tilt_bearing = 600.0;
   r.d_bearing = 200.0;  // chosen: bearing-mode damping ratio of about 1 % (README)
-  r.eta = 1.0e-5;       // chosen: steel, modal damping eta omega / 2 = 0.1 % at 24 Hz
+  r.eta = 1.0e-5;       // chosen: steel, modal damping eta omega / 2 = 0.075 % at 24 Hz
   r.max_element_length = 0.02;
   return r;
 }

@@ -77,3 +77,14 @@ TEST_CASE("rigs: bad rig layouts are refused", "[rotor][rigs]") {
   CHECK_THROWS_WITH(rr::rig_definition(rig),
                     "rig: big disk position must be in [0, 0.59] m, got 0.7 m");
 }
+
+TEST_CASE("rigs: Campbell at 140 rpm of the nominally mounted 12 mm rig (real Schur fails there)",
+          "[rotor][rigs][campbell]") {
+  rubsim::rotor::RigData r = rubsim::rotor::rig_12mm_shaft();
+  r.k_bearing = 6e6;
+  r.k_tilt_bearing = 0.0;
+  const rubsim::rotor::Rotor rotor = rubsim::rotor::build_rotor(rubsim::rotor::rig_definition(r));
+  rubsim::rotor::CampbellOptions o;
+  const auto d = rubsim::rotor::campbell(rotor, {140.0 * 2.0 * M_PI / 60.0}, o);
+  CHECK(d.tracks.size() >= 4);
+}
