@@ -14,6 +14,7 @@
 #include "contacts/fclib_io.h"
 #include "contacts/newton_solver.h"
 #include "contacts/prox_solver.h"
+#include "tests/contacts/problem_factory.h"
 #include "tests/support/tolerances.h"
 
 namespace {
@@ -25,26 +26,12 @@ using rubsim::NewtonOptions;
 using rubsim::NewtonStats;
 using rubsim::NewtonWorkspace;
 using rubsim::SolveStatus;
-
-ContactBlock make_block(BlockKind kind, int offset, int size, double mu = 0.0) {
-  ContactBlock block;
-  block.kind = kind;
-  block.offset = offset;
-  block.size = size;
-  block.mu = mu;
-  return block;
-}
-
-ContactProblem make_problem(const Eigen::MatrixXd& G, const Eigen::VectorXd& b,
-                            std::vector<ContactBlock> blocks) {
-  ContactProblem problem;
-  problem.G = G.sparseView();
-  problem.G.makeCompressed();
-  problem.b = b;
-  problem.blocks = std::move(blocks);
-  rubsim::validate(problem);
-  return problem;
-}
+using rubsim::test::make_block;
+using rubsim::test::make_problem;
+using rubsim::test::manufactured_problem;
+using rubsim::test::Manufactured;
+using rubsim::test::mixed_blocks;
+using rubsim::test::random_spd;
 
 /// Newton to round-off: both tests of (N8) at their tightest useful level.
 NewtonOptions tight() {
@@ -82,93 +69,6 @@ Eigen::VectorXd solve_gauss_seidel(const ContactProblem& problem) {
   const rubsim::SolveStats stats = rubsim::solve_prox(problem, tight_prox(), La, work);
   REQUIRE(stats.status == SolveStatus::kConverged);
   return La;
-}
-
-/// Random symmetric positive-definite m x m matrix: coupling A A^T / m + I.
-Eigen::MatrixXd random_spd(std::mt19937& rng, int m, double coupling) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd A(m, m);
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < m; ++j) A(i, j) = u(rng);
-  }
-  return coupling * A * A.transpose() / m + Eigen::MatrixXd::Identity(m, m);
-}
-
-/// Blocks of every kind: one bilateral pair, two unilateral rows, one planar and `spatial`
-/// spatial friction contacts (mu 0.3..0.5).
-std::vector<ContactBlock> mixed_blocks(int spatial, int* m_out) {
-  std::vector<ContactBlock> blocks;
-  int m = 0;
-  blocks.push_back(make_block(BlockKind::kBilateral, m, 2));
-  m += 2;
-  blocks.push_back(make_block(BlockKind::kUnilateral, m, 1));
-  m += 1;
-  blocks.push_back(make_block(BlockKind::kUnilateral, m, 1));
-  m += 1;
-  blocks.push_back(make_block(BlockKind::kFriction2D, m, 2, 0.4));
-  m += 2;
-  for (int k = 0; k < spatial; ++k) {
-    blocks.push_back(make_block(BlockKind::kFriction3D, m, 3, 0.3 + 0.1 * (k % 3)));
-    m += 3;
-  }
-  *m_out = m;
-  return blocks;
-}
-
-/// A mixed problem with a manufactured solution: per block a chosen state (joint, closed, open,
-/// sticking, sliding) gives La* and y* that satisfy (P2)-(P4), then b = y* - G La*.
-struct Manufactured {
-  ContactProblem problem;
-  Eigen::VectorXd La;
-};
-
-Manufactured manufactured_problem(std::mt19937& rng, int spatial, double coupling) {
-  std::uniform_real_distribution<double> u(0.2, 1.0);
-  int m = 0;
-  std::vector<ContactBlock> blocks = mixed_blocks(spatial, &m);
-  Eigen::VectorXd La = Eigen::VectorXd::Zero(m);
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
-  int state = 0;
-  for (const ContactBlock& block : blocks) {
-    const int o = block.offset;
-    switch (block.kind) {
-      case BlockKind::kBilateral:
-        La.segment(o, block.size).setConstant(-0.7);
-        break;
-      case BlockKind::kUnilateral:
-        if (state++ % 2 == 0) {
-          La[o] = u(rng);  // closed
-        } else {
-          y[o] = u(rng);  // open
-        }
-        break;
-      case BlockKind::kFriction2D:
-        La[o] = u(rng);  // sliding to the left
-        La[o + 1] = block.mu * La[o];
-        y[o + 1] = -u(rng);
-        break;
-      case BlockKind::kFriction3D: {
-        const int which = state++ % 3;
-        if (which == 0) {  // sticking, strictly inside the disk
-          La[o] = u(rng);
-          La[o + 1] = 0.3 * block.mu * La[o];
-          La[o + 2] = -0.4 * block.mu * La[o];
-        } else if (which == 1) {  // sliding
-          La[o] = u(rng);
-          const Eigen::Vector2d dir = Eigen::Vector2d(u(rng), -u(rng)).normalized();
-          La.segment<2>(o + 1) = -block.mu * La[o] * dir;
-          y.segment<2>(o + 1) = u(rng) * dir;
-        } else {  // open, the tangential velocity is free
-          y[o] = u(rng);
-          y[o + 1] = u(rng);
-          y[o + 2] = -u(rng);
-        }
-        break;
-      }
-    }
-  }
-  const Eigen::MatrixXd G = random_spd(rng, m, coupling);
-  return {make_problem(G, y - G * La, blocks), La};
 }
 
 std::string data(const std::string& name) { return std::string(RUBSIM_FCLIB_DIR) + "/" + name; }

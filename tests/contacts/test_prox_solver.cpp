@@ -10,6 +10,7 @@
 
 #include "contacts/prox.h"
 #include "contacts/prox_solver.h"
+#include "tests/contacts/problem_factory.h"
 #include "tests/support/tolerances.h"
 
 namespace {
@@ -24,26 +25,11 @@ using rubsim::SolveStats;
 using rubsim::SolveStatus;
 using rubsim::tol::kAnalytic;
 using rubsim::tol::kSolverAgreement;
-
-ContactBlock make_block(BlockKind kind, int offset, int size, double mu = 0.0) {
-  ContactBlock block;
-  block.kind = kind;
-  block.offset = offset;
-  block.size = size;
-  block.mu = mu;
-  return block;
-}
-
-ContactProblem make_problem(const Eigen::MatrixXd& G, const Eigen::VectorXd& b,
-                            std::vector<ContactBlock> blocks) {
-  ContactProblem problem;
-  problem.G = G.sparseView();
-  problem.G.makeCompressed();
-  problem.b = b;
-  problem.blocks = std::move(blocks);
-  rubsim::validate(problem);
-  return problem;
-}
+using rubsim::test::make_block;
+using rubsim::test::make_problem;
+using rubsim::test::manufactured_problem;
+using rubsim::test::Manufactured;
+using rubsim::test::random_spd;
 
 ProxOptions tight(ProxMethod method = ProxMethod::kGaussSeidel) {
   ProxOptions options;
@@ -93,93 +79,6 @@ void require_laws(const ContactProblem& problem, const Eigen::VectorXd& La, doub
       REQUIRE((La_T - expected).norm() <= tol * 1e3);
     }
   }
-}
-
-/// Random symmetric positive-definite m x m matrix, diagonally dominant enough for Jacobi.
-Eigen::MatrixXd random_spd(std::mt19937& rng, int m, double coupling) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd A(m, m);
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < m; ++j) A(i, j) = u(rng);
-  }
-  return coupling * A * A.transpose() / m + Eigen::MatrixXd::Identity(m, m);
-}
-
-/// A problem with a manufactured solution: per block a chosen state (bilateral, closed, open,
-/// sticking, sliding) gives La* and y* that satisfy the laws, then b = y* - G La*.
-struct Manufactured {
-  ContactProblem problem;
-  Eigen::VectorXd La;
-};
-
-/// coupling scales the coupling between all rows, intra adds coupling inside each block only
-/// (a contact whose normal and tangential motions are strongly linked).
-Manufactured manufactured_problem(std::mt19937& rng, int friction_blocks, double coupling,
-                                  double intra = 0.0) {
-  std::uniform_real_distribution<double> u(0.2, 1.0);
-  std::vector<ContactBlock> blocks;
-  int m = 0;
-  blocks.push_back(make_block(BlockKind::kBilateral, m, 2));
-  m += 2;
-  blocks.push_back(make_block(BlockKind::kUnilateral, m, 1));
-  m += 1;
-  blocks.push_back(make_block(BlockKind::kUnilateral, m, 1));
-  m += 1;
-  blocks.push_back(make_block(BlockKind::kFriction2D, m, 2, 0.4));
-  m += 2;
-  for (int k = 0; k < friction_blocks; ++k) {
-    blocks.push_back(make_block(BlockKind::kFriction3D, m, 3, 0.3 + 0.1 * (k % 3)));
-    m += 3;
-  }
-  Eigen::VectorXd La = Eigen::VectorXd::Zero(m);
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
-  int state = 0;
-  for (const ContactBlock& block : blocks) {
-    const int o = block.offset;
-    switch (block.kind) {
-      case BlockKind::kBilateral:
-        La.segment(o, block.size) = Eigen::VectorXd::Constant(block.size, -0.7);
-        break;
-      case BlockKind::kUnilateral:
-        if (state++ % 2 == 0) {
-          La[o] = u(rng);  // closed
-        } else {
-          y[o] = u(rng);  // open
-        }
-        break;
-      case BlockKind::kFriction2D:
-        La[o] = u(rng);  // sliding to the left
-        La[o + 1] = block.mu * La[o];
-        y[o + 1] = -u(rng);
-        break;
-      case BlockKind::kFriction3D: {
-        const int which = state++ % 3;
-        if (which == 0) {  // sticking, strictly inside the disk
-          La[o] = u(rng);
-          La[o + 1] = 0.3 * block.mu * La[o];
-          La[o + 2] = -0.4 * block.mu * La[o];
-        } else if (which == 1) {  // sliding
-          La[o] = u(rng);
-          const Eigen::Vector2d d = Eigen::Vector2d(u(rng), -u(rng)).normalized();
-          La.segment<2>(o + 1) = -block.mu * La[o] * d;
-          y.segment<2>(o + 1) = u(rng) * d;
-        } else {  // open, the tangential velocity is free
-          y[o] = u(rng);
-          y[o + 1] = u(rng);
-          y[o + 2] = -u(rng);
-        }
-        break;
-      }
-    }
-  }
-  Eigen::MatrixXd G = random_spd(rng, m, coupling);
-  for (const ContactBlock& block : blocks) {
-    G.block(block.offset, block.offset, block.size, block.size) +=
-        intra *
-        (random_spd(rng, block.size, 1.0) - Eigen::MatrixXd::Identity(block.size, block.size));
-  }
-  Manufactured result{make_problem(G, y - G * La, blocks), La};
-  return result;
 }
 
 }  // namespace
