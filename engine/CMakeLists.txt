@@ -14,6 +14,7 @@ add_library(rubsim_engine
   delassus.cpp
   contact_solve.cpp
   integrator.cpp
+  control.cpp
   step.cpp
   output.cpp
   simulate.cpp

@@ -18,6 +18,32 @@ BlockKind contact_block_kind(FrictionKind kind) {
   return BlockKind::kUnilateral;
 }
 
+/// Sized control state: signals at their initial values, sensor rings, controller states.
+void init_control(const Model& model, Data& data) {
+  data.signals.resize(static_cast<Eigen::Index>(model.signals.size()));
+  for (size_t i = 0; i < model.signals.size(); ++i)
+    data.signals(static_cast<Eigen::Index>(i)) = model.signals[i].initial;
+  data.sensors.resize(model.sensors.size());
+  for (size_t i = 0; i < model.sensors.size(); ++i) {
+    SensorState& st = data.sensors[i];
+    st.history.assign(static_cast<size_t>(model.sensors[i].latency_steps) + 1, 0.0);
+    st.rng.seed(model.sensors[i].seed);
+  }
+  size_t width = 0;
+  for (const auto& e : model.force_elements) width = std::max(width, e->output_labels().size());
+  data.element_scratch.assign(width, 0.0);
+  data.controllers.clear();
+  for (const ControllerSlot& slot : model.controllers) {
+    ControllerRun run;
+    run.state = slot.controller->make_state();
+    run.y = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(slot.sensors.size()));
+    run.u.resize(static_cast<Eigen::Index>(slot.outputs.size()));
+    for (size_t j = 0; j < slot.outputs.size(); ++j)
+      run.u(static_cast<Eigen::Index>(j)) = model.signals[static_cast<size_t>(slot.outputs[j])].initial;
+    data.controllers.push_back(std::move(run));
+  }
+}
+
 }  // namespace
 
 Data make_data(const Model& model) {
@@ -45,6 +71,7 @@ Data make_data(const Model& model) {
   data.g_end = Eigen::VectorXd::Zero(m);
   data.La = Eigen::VectorXd::Zero(m);
   data.La_position = Eigen::VectorXd::Zero(m);
+  init_control(model, data);
 
   // Row topology: which DOFs each row acts on follows from the frames' bodies (fixed).
   evaluate_frames(model, data);

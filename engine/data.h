@@ -135,6 +135,13 @@ struct Data {
   // Dense Delassus path (DelassusMethod::kDense): W dense and Mhat^-1 W.
   Eigen::MatrixXd W_dense, V_dense;
 
+  // Sampled control (S10, engine/control.h).
+  Eigen::VectorXd signals;                 ///< one per Model::signals, held between samples
+  std::vector<SensorState> sensors;        ///< one per Model::sensors
+  std::vector<ControllerRun> controllers;  ///< one per Model::controllers
+  std::vector<double> element_scratch;     ///< one force element's output row (sensors)
+  bool control_started = false;            ///< the controllers took their sample at t0
+
   StepStats step_stats;
   IntervalStats interval_stats;
   RunStats run_stats;

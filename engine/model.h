@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "contacts/prox_solver.h"
+#include "engine/control.h"
 #include "engine/time_function.h"
 
 namespace rubsim {
@@ -198,6 +199,9 @@ class Model {
   std::vector<Joint> joints;
   std::vector<Contact> contacts;
   std::vector<std::shared_ptr<const ForceElement>> force_elements;
+  std::vector<Signal> signals;             ///< engine/control.h
+  std::vector<Sensor> sensors;
+  std::vector<ControllerSlot> controllers;
   Options options;
   std::string description;   ///< free text, e.g. the scenario file, stored in the output
 
@@ -210,6 +214,8 @@ class Model {
 
   int find_body(const std::string& name) const;   ///< -1 if absent
   int find_frame(const std::string& name) const;  ///< -1 if absent
+  int find_signal(const std::string& name) const; ///< -1 if absent
+  int find_sensor(const std::string& name) const; ///< -1 if absent
 };
 
 /// Number of constraint rows of a joint kind / a contact's friction kind.

@@ -1,6 +1,7 @@
 #include "engine/model_builder.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -25,6 +26,99 @@ void check_frame(const Model& model, int frame, const std::string& owner, const 
 }
 
 int body_of(const Model& model, int frame) { return model.frames[static_cast<size_t>(frame)].body; }
+
+/// (S10) signals, sensors and controllers: indices, periods and latencies on the step grid.
+template <class Unique>
+void validate_control(Model& model, Unique& unique) {
+  const double dt = model.options.dt;
+  // n = x / dt must be a whole number >= min_steps.
+  auto steps_of = [dt](double x, int min_steps, int& n) {
+    const double r = x / dt;
+    n = static_cast<int>(std::lround(r));
+    return std::isfinite(r) && std::abs(r - n) <= 1e-6 * std::max(1.0, r) && n >= min_steps;
+  };
+  for (const Signal& s : model.signals) {
+    unique("signal", s.name);
+    if (!std::isfinite(s.initial)) fail("signal '" + s.name + "': initial value must be finite");
+  }
+  const int n_signals = static_cast<int>(model.signals.size());
+  for (Sensor& s : model.sensors) {
+    const std::string who = "sensor '" + s.name + "'";
+    unique("sensor", s.name);
+    switch (s.kind) {
+      case SensorKind::kPosition:
+      case SensorKind::kVelocity:
+      case SensorKind::kAngularVelocity:
+        check_frame(model, s.frame, who, "frame");
+        if (s.relative_to != -1) check_frame(model, s.relative_to, who, "relative_to frame");
+        if (s.axis < 0 || s.axis > 2) fail(who + ": axis must be 0, 1 or 2, got " + std::to_string(s.axis));
+        break;
+      case SensorKind::kAngle: {
+        check_frame(model, s.frame, who, "frame");
+        const int body = body_of(model, s.frame);
+        if (body >= 0 && model.bodies[static_cast<size_t>(body)].kind == BodyKind::kSpatial)
+          fail(who + ": angle sensors need a planar body or a node frame, '" +
+               model.bodies[static_cast<size_t>(body)].name + "' is spatial");
+        break;
+      }
+      case SensorKind::kContactForce:
+        if (s.contact < 0 || s.contact >= static_cast<int>(model.contacts.size()))
+          fail(who + ": contact index " + std::to_string(s.contact) + " does not name a contact");
+        if (s.component < 0 || s.component >= model.contact_rows[static_cast<size_t>(s.contact)])
+          fail(who + ": component " + std::to_string(s.component) + " out of range for contact '" +
+               model.contacts[static_cast<size_t>(s.contact)].name + "'");
+        break;
+      case SensorKind::kElementOutput: {
+        if (s.element < 0 || s.element >= static_cast<int>(model.force_elements.size()))
+          fail(who + ": force element index " + std::to_string(s.element) + " out of range");
+        const auto& e = model.force_elements[static_cast<size_t>(s.element)];
+        const int n = static_cast<int>(e->output_labels().size());
+        if (s.column < 0 || s.column >= n)
+          fail(who + ": column " + std::to_string(s.column) + " out of range, force element '" +
+               e->name() + "' has " + std::to_string(n) + " output columns");
+        break;
+      }
+      case SensorKind::kSignal:
+        if (s.signal < 0 || s.signal >= n_signals)
+          fail(who + ": signal index " + std::to_string(s.signal) + " does not name a signal");
+        break;
+      case SensorKind::kCustom:
+        if (!s.custom) fail(who + ": custom sensor without a function");
+        break;
+    }
+    if (!(s.noise_std >= 0.0) || !std::isfinite(s.noise_std))
+      fail(who + ": noise standard deviation must be >= 0, got " + num(s.noise_std));
+    if (!(s.quantum >= 0.0) || !std::isfinite(s.quantum))
+      fail(who + ": quantum must be >= 0, got " + num(s.quantum));
+    if (!(s.latency >= 0.0) || !steps_of(s.latency, 0, s.latency_steps))
+      fail(who + ": latency " + num(s.latency) + " s is not a non-negative integer multiple of the step dt = " +
+           num(dt) + " s");
+  }
+  std::vector<int> writer(model.signals.size(), -1);
+  for (size_t c = 0; c < model.controllers.size(); ++c) {
+    ControllerSlot& slot = model.controllers[c];
+    const std::string who = "controller '" + slot.controller->name() + "'";
+    unique("controller", slot.controller->name());
+    if (!(slot.period > 0.0) || !steps_of(slot.period, 1, slot.every))
+      fail(who + ": sample period T_c = " + num(slot.period) +
+           " s is not an integer multiple of the step dt = " + num(dt) + " s");
+    for (int s : slot.sensors)
+      if (s < 0 || s >= static_cast<int>(model.sensors.size()))
+        fail(who + ": sensor index " + std::to_string(s) + " does not name a sensor");
+    for (int s : slot.outputs) {
+      if (s < 0 || s >= n_signals)
+        fail(who + ": output signal index " + std::to_string(s) + " does not name a signal");
+      int& w = writer[static_cast<size_t>(s)];
+      if (w >= 0)
+        fail(who + ": signal '" + model.signals[static_cast<size_t>(s)].name +
+             "' is already written by controller '" +
+             model.controllers[static_cast<size_t>(w)].controller->name() + "'");
+      w = static_cast<int>(c);
+    }
+    slot.controller->validate(model, static_cast<int>(slot.sensors.size()),
+                              static_cast<int>(slot.outputs.size()), slot.period);
+  }
+}
 
 }  // namespace
 
@@ -57,6 +151,18 @@ int Model::find_body(const std::string& name) const {
 int Model::find_frame(const std::string& name) const {
   for (size_t i = 0; i < frames.size(); ++i)
     if (frames[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::find_signal(const std::string& name) const {
+  for (size_t i = 0; i < signals.size(); ++i)
+    if (signals[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::find_sensor(const std::string& name) const {
+  for (size_t i = 0; i < sensors.size(); ++i)
+    if (sensors[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
@@ -168,6 +274,27 @@ int ModelBuilder::add_contact(const Contact& contact) {
 void ModelBuilder::add_force_element(std::shared_ptr<const ForceElement> element) {
   if (!element) fail("force element: null pointer");
   model_.force_elements.push_back(std::move(element));
+}
+int ModelBuilder::add_signal(const std::string& name, double initial) {
+  model_.signals.push_back(Signal{name, initial});
+  return static_cast<int>(model_.signals.size()) - 1;
+}
+int ModelBuilder::add_sensor(const Sensor& sensor) {
+  model_.sensors.push_back(sensor);
+  return static_cast<int>(model_.sensors.size()) - 1;
+}
+int ModelBuilder::add_controller(std::shared_ptr<const Controller> controller, double period,
+                                 const std::vector<int>& sensors, const std::vector<int>& outputs,
+                                 bool delay) {
+  if (!controller) fail("controller: null pointer");
+  ControllerSlot slot;
+  slot.controller = std::move(controller);
+  slot.period = period;
+  slot.sensors = sensors;
+  slot.outputs = outputs;
+  slot.delay = delay;
+  model_.controllers.push_back(std::move(slot));
+  return static_cast<int>(model_.controllers.size()) - 1;
 }
 void ModelBuilder::set_body_gravity(int body, bool on) {
   if (body < 0 || body >= static_cast<int>(model_.bodies.size()))
@@ -357,6 +484,7 @@ Model ModelBuilder::build() {
 
   validate(model.options);
   for (const auto& element : model.force_elements) element->validate(model);
+  validate_control(model, unique);
   const Options& o = model.options;
   model.output_every =
       o.output_interval > 0.0 ? static_cast<int>(std::lround(o.output_interval / o.dt)) : 0;

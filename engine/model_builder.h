@@ -50,6 +50,16 @@ class ModelBuilder {
   int add_joint(const Joint& joint);
   int add_contact(const Contact& contact);
   void add_force_element(std::shared_ptr<const ForceElement> element);
+  /// Signal (engine/control.h) with its value before the first controller sample.
+  int add_signal(const std::string& name, double initial = 0.0);
+  /// Sensor (engine/control.h); returns its index.
+  int add_sensor(const Sensor& sensor);
+  /// Sampled controller with period T_c [s] (an integer multiple of dt), reading the sensors in
+  /// the given order and writing its outputs to the given signals; `delay`: one period of
+  /// computation delay. Returns its index.
+  int add_controller(std::shared_ptr<const Controller> controller, double period,
+                     const std::vector<int>& sensors, const std::vector<int>& outputs,
+                     bool delay = false);
   void set_gravity(const Eigen::Vector3d& g) { model_.options.gravity = g; }
   void set_body_gravity(int body, bool on);
   Options& options() { return model_.options; }
@@ -57,6 +67,10 @@ class ModelBuilder {
 
   int find_frame(const std::string& name) const { return model_.find_frame(name); }
   int find_body(const std::string& name) const { return model_.find_body(name); }
+  int find_signal(const std::string& name) const { return model_.find_signal(name); }
+  int find_sensor(const std::string& name) const { return model_.find_sensor(name); }
+  /// Force elements added so far (the index of the next one).
+  int force_element_count() const { return static_cast<int>(model_.force_elements.size()); }
 
   /// Validates and returns the model; the builder is left empty. Throws ModelError.
   Model build();

@@ -91,6 +91,34 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     width = std::max(width, l.size());
     element_series_.push_back(writer_.add_series("links/" + element->name(), "force element", l));
   }
+  if (!model.signals.empty()) {
+    std::vector<std::string> l{"time"};
+    for (const Signal& sig : model.signals) l.push_back(sig.name);
+    width = std::max(width, l.size());
+    signal_series_ = writer_.add_series("observers/signals",
+                                        "signals held by the sampled controllers (zero-order hold)", l);
+  }
+  if (!model.sensors.empty()) {
+    std::vector<std::string> l{"time"};
+    for (const Sensor& sen : model.sensors) l.push_back(sen.name);
+    width = std::max(width, l.size());
+    sensor_series_ = writer_.add_series(
+        "observers/sensors", "the last value each sensor gave a controller (latency, noise, quantum)", l);
+  }
+  if (!model.controllers.empty())
+    writer_.create_group("controllers", "sampled controllers: their own state (values at the last sample)");
+  for (const ControllerSlot& slot : model.controllers) {
+    std::vector<std::string> l = slot.controller->output_labels();
+    if (l.empty()) {
+      controller_series_.push_back(-1);
+      continue;
+    }
+    l.insert(l.begin(), "time");
+    width = std::max(width, l.size());
+    controller_series_.push_back(writer_.add_series(
+        "controllers/" + slot.controller->name(),
+        "sampled controller, T_c = " + std::to_string(slot.period) + " s", l));
+  }
   energy_series_ = writer_.add_series("observers/energy", "mechanical energy",
                                       {"time", "kinetic [J]", "potential [J]", "total [J]"});
   solver_series_ = writer_.add_series(
@@ -140,6 +168,22 @@ void Output::write(const Model& model, Data& data) {
     r[0] = data.t;
     model.force_elements[e]->output(model, data, r + 1);
     writer_.append(element_series_[e], r, writer_.columns(element_series_[e]));
+  }
+  if (signal_series_ >= 0) {
+    r[0] = data.t;
+    std::copy_n(data.signals.data(), data.signals.size(), r + 1);
+    writer_.append(signal_series_, r, 1 + static_cast<int>(data.signals.size()));
+  }
+  if (sensor_series_ >= 0) {
+    r[0] = data.t;
+    for (size_t i = 0; i < data.sensors.size(); ++i) r[1 + i] = data.sensors[i].measured;
+    writer_.append(sensor_series_, r, 1 + static_cast<int>(data.sensors.size()));
+  }
+  for (size_t c = 0; c < model.controllers.size(); ++c) {
+    if (controller_series_[c] < 0) continue;
+    r[0] = data.t;
+    model.controllers[c].controller->output(*data.controllers[c].state, r + 1);
+    writer_.append(controller_series_[c], r, writer_.columns(controller_series_[c]));
   }
   const double T = kinetic_energy(model, data), V = potential_energy(model, data);
   r[0] = data.t;

@@ -5,6 +5,9 @@
 //                       la = La/dt (average force) [N], active
 //   links/<joint>       time, g_B, La_B [N s], la_B [N]
 //   links/<element>     time, the force element's own columns (ForceElement::output_labels)
+//   observers/signals   time, every signal (engine/control.h), as held at the row
+//   observers/sensors   time, every sensor's last measured value
+//   controllers/<name>  time, the controller's own columns (Controller::output_labels)
 //   observers/energy    time, kinetic, potential, total [J]
 //   solver              time, iterations, residual, change, status, active contacts,
 //                       max penetration, max joint violation, correction iterations, retried
@@ -34,7 +37,8 @@ class Output {
  private:
   H5Writer writer_;
   std::vector<int> body_series_, contact_series_, joint_series_, element_series_;
-  int energy_series_ = -1, solver_series_ = -1;
+  std::vector<int> controller_series_;
+  int energy_series_ = -1, solver_series_ = -1, signal_series_ = -1, sensor_series_ = -1;
   std::vector<double> row_;
 };
 

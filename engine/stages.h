@@ -13,6 +13,8 @@
 //   (S7)  apply_impulses         u = u_free + Mhat^-1 W La
 //   (S8)  update_positions       q_{k+1}, t_{k+1}
 //   (S9)  correct_positions      projection of closed contacts and joints onto g >= 0, g_B = 0
+//   (S10) sample_controllers     sensors recorded; controllers due at t_{k+1} sample and hold
+//         start_control          the first sample at t0 (called once, before the first step)
 #pragma once
 
 #include <Eigen/Core>
@@ -40,6 +42,8 @@ void solve_contacts(const Model& model, Data& data);        // (S6)
 void apply_impulses(const Model& model, Data& data);        // (S7)
 void update_positions(const Model& model, Data& data);      // (S8)
 void correct_positions(const Model& model, Data& data);     // (S9)
+void sample_controllers(const Model& model, Data& data);    // (S10)
+void start_control(const Model& model, Data& data);         // (S10) at t0
 
 /// x = Mhat^-1 b for the whole system, block by block (after factorize). b and x of size nu,
 /// may alias. No allocation.

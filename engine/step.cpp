@@ -9,6 +9,8 @@
 namespace rubsim {
 
 void step(const Model& model, Data& data) {
+  // (S10) before the first step: the controllers' first sample at t0
+  if (!data.control_started) start_control(model, data);
   // (S1) positions and time at which h, W and the laws are evaluated
   predict_positions(model, data);
   // (S2) kinematics, smooth forces, constraint rows and the active set (S4: W, w)
@@ -29,6 +31,8 @@ void step(const Model& model, Data& data) {
   // (S9) position-level correction of closed contacts and joints (also refreshes the frames)
   correct_positions(model, data);
   ++data.run_stats.steps;
+  // (S10) sampled controllers due at t_{k+1} read their sensors and hold their outputs
+  sample_controllers(model, data);
   IntervalStats& is = data.interval_stats;
   ++is.steps;
   is.max_iterations = std::max(is.max_iterations, data.step_stats.solve.iterations);

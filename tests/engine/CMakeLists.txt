@@ -4,3 +4,5 @@ rubsim_add_test(test_engine SOURCES test_step.cpp test_model.cpp test_linear_bod
                 LIBS rubsim_test_support)
 
 target_sources(test_engine PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)
+rubsim_add_test(test_control SOURCES test_control.cpp LIBS rubsim_elements)
+target_sources(test_control PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)
