@@ -17,6 +17,7 @@ add_library(rubsim_rotor_element
   rotor_element.cpp
   rig_models.cpp
   rub_scenarios.cpp
+  drive.cpp
 )
 target_link_libraries(rubsim_rotor_element PUBLIC rubsim_rotor rubsim_engine rubsim_contacts
-                      rubsim_elements PRIVATE rubsim_flags)
+                      rubsim_elements rubsim_controller PRIVATE rubsim_flags)

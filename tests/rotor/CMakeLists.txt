@@ -14,3 +14,5 @@ rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_s
                 LIBS rubsim_rotor rubsim_contacts rubsim_elements)
 # Uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), short CI variants.
 rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp LIBS rubsim_rotor_element)
+# The drive: motor inertia, torsional coupling, speed PID [T 2.68, 2.69].
+rubsim_add_test(test_rotor_drive SOURCES test_drive.cpp LIBS rubsim_rotor_element)
