@@ -1,0 +1,206 @@
+#include "controller/cascade.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/model_builder.h"
+
+namespace rubsim::control {
+
+std::array<PidGains, 2> pid_gains_table_2_3() {
+  std::array<PidGains, 2> g{};
+  g[0].K_P = 600e3;   // 600 N/mm
+  g[0].K_I = 1000e3;  // 1000 N/(mm s)
+  g[0].K_D = 1.2e3;   // 1.2 N s/mm
+  g[1].K_P = 1200e3;
+  g[1].K_I = 1000e3;
+  g[1].K_D = 2.4e3;
+  return g;
+}
+
+namespace {
+
+void validate_model(const BearingModel& m, const std::string& who) {
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(who + ": bearing model: " + what);
+  };
+  if (!m.M.allFinite() || !m.D.allFinite() || !m.C.allFinite() || !m.J.allFinite())
+    fail("M, D, C, J must be finite");
+  if (!(m.M.determinant() > 0.0) || !(m.M(0, 0) > 0.0))
+    fail("mass matrix M must be positive definite");
+  if (!(std::abs(m.J.determinant()) > 1e-12)) fail("Jacobian J must be invertible");
+  if (!(m.k_i_lin > 0.0)) fail("k_i_lin must be > 0 N/A, got " + std::to_string(m.k_i_lin));
+  if (!(m.i_max > 0.0)) fail("i_max must be > 0 A, got " + std::to_string(m.i_max));
+  if (!(m.stroke > 0.0)) fail("stroke must be > 0 m, got " + std::to_string(m.stroke));
+}
+
+}  // namespace
+
+CascadeController::CascadeController(CascadeOptions options) : o_(std::move(options)) {
+  const std::string who = "controller '" + o_.name + "'";
+  if (!(o_.T_c > 0.0))
+    throw std::invalid_argument(who + ": T_c must be > 0 s, got " + std::to_string(o_.T_c));
+  validate_model(o_.model, who);
+  control::validate(o_.trajectory, who);
+  control::validate(o_.estimator, who);
+  for (size_t j = 0; j < 2; ++j) {
+    o_.pid[j].T_c = o_.T_c;
+    rubsim::validate(o_.pid[j], (who + " PID " + (j == 0 ? "60" : "61")).c_str());
+    try {
+      gains_[j] = pd_gains(o_.poles[j], o_.T_c, o_.gain_design);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(who + ": actuator " + (j == 0 ? "60" : "61") + ": " + e.what());
+    }
+  }
+  J_inv_ = o_.model.J.inverse();
+}
+
+std::unique_ptr<ControllerState> CascadeController::make_state() const {
+  return std::make_unique<CascadeState>();
+}
+
+void CascadeController::validate(const Model& model, int ny, int nu, double period) const {
+  (void)model;
+  const std::string who = "controller '" + o_.name + "'";
+  if (ny != CascadeInput::kCount)
+    throw ModelError(who + ": needs " + std::to_string(CascadeInput::kCount) +
+                     " sensors (rotor y, z, ring y, z, x60, x61, F60, F61, shaft speed), got " +
+                     std::to_string(ny));
+  if (nu != CascadeOutput::kCount)
+    throw ModelError(who + ": needs 2 output signals (i60, i61), got " + std::to_string(nu));
+  if (std::abs(period - o_.T_c) > 1e-9 * o_.T_c)
+    throw ModelError(who + ": period " + std::to_string(period) +
+                     " s differs from options T_c = " + std::to_string(o_.T_c) + " s");
+}
+
+void CascadeController::sample(double t, const double* y, int ny, double* u, int nu,
+                               ControllerState& state) const {
+  (void)ny;
+  (void)nu;
+  auto& s = static_cast<CascadeState&>(state);
+  const BearingModel& m = o_.model;
+  const double T = o_.T_c;
+  using In = CascadeInput;
+  // 1. Actuator coordinates and (C12).
+  const Eigen::Vector2d r_r(y[In::kRotorY], y[In::kRotorZ]), r_a(y[In::kRingY], y[In::kRingZ]);
+  const Eigen::Vector2d q = o_.coordinates == ActuatorCoordinates::kFromRing
+                                ? m.actuator_coordinates(r_a)
+                                : Eigen::Vector2d(y[In::kX60], y[In::kX61]);
+  s.qd = s.started ? Eigen::Vector2d((q - s.q) / T) : Eigen::Vector2d::Zero();  // (C12)
+  s.q = q;
+  s.started = true;
+  s.Omega = y[In::kShaftSpeed];
+
+  // 2. Target trajectory (C15)-(C22), or the prescribed target.
+  if (o_.prescribed_target) {
+    s.target = o_.prescribed_target(t);
+  } else {
+    TrajectoryMeasurement meas;
+    meas.r_r = r_r;
+    meas.r_a = r_a;
+    meas.Omega = s.Omega;
+    trajectory_update(o_.trajectory, T, t, meas, s.trajectory, s.target);
+    if (s.trajectory.clamped_gap) ++s.gap_clamp_samples;
+  }
+
+  // 3. (C23) actuator target, clamped to the stroke.
+  s.q_d = m.actuator_coordinates(s.target.r);
+  s.qd_d = J_inv_ * s.target.v;
+  s.qdd_d = J_inv_ * s.target.a;
+  for (int j = 0; j < 2; ++j) {
+    const size_t k = static_cast<size_t>(j);
+    s.stroke_clamped[k] = std::abs(s.q_d(j)) > m.stroke;
+    if (s.stroke_clamped[k]) {
+      s.q_d(j) = std::copysign(m.stroke, s.q_d(j));
+      s.qd_d(j) = 0.0;
+      s.qdd_d(j) = 0.0;
+    }
+  }
+  if (s.stroke_clamped[0] || s.stroke_clamped[1]) ++s.stroke_clamp_samples;
+
+  // 4. Actuator forces.
+  if (o_.law == ActuatorLaw::kFeedbackLinearisation) {
+    s.F = feedback_linearisation(m, gains_, q, s.qd, s.q_d, s.qd_d, s.qdd_d,
+                                 o_.acceleration_feedforward);
+  } else {
+    const bool in_contact = !o_.prescribed_target && s.trajectory.phase == Phase::kContact;
+    for (int j = 0; j < 2; ++j)
+      s.F(j) =
+          pid_update(o_.pid[static_cast<size_t>(j)], s.q_d(j), q(j), s.pid[static_cast<size_t>(j)],
+                     in_contact);  // (C13)
+  }
+
+  // 5. (C14) current commands.
+  const CurrentCommand cmd = current_command(m, o_.current_compensation, s.F, q);
+  s.i = cmd.i;
+  s.saturated = cmd.saturated;
+  for (size_t j = 0; j < 2; ++j)
+    if (s.saturated[j]) ++s.saturated_samples[j];
+  u[CascadeOutput::kI60] = s.i(0);
+  u[CascadeOutput::kI61] = s.i(1);
+
+  // 6. (C24), (C25) contact-force estimate.
+  estimate_contact_force(m, o_.estimator, T, q, Eigen::Vector2d(y[In::kF60], y[In::kF61]),
+                         s.estimator);
+  ++s.samples;
+}
+
+std::vector<std::string> CascadeController::output_labels() const {
+  return {"phase [-]",
+          "active [-]",
+          "r_r [m]",
+          "r_N [m]",
+          "r_Nd [m]",
+          "r_a,d y [m]",
+          "r_a,d z [m]",
+          "x60_d [m]",
+          "x61_d [m]",
+          "e60 [m]",
+          "e61 [m]",
+          "F_c,y est [N]",
+          "F_c,z est [N]",
+          "|F_c| est [N]",
+          "F60 cmd [N]",
+          "F61 cmd [N]",
+          "i60 [A]",
+          "i61 [A]",
+          "sat60 [-]",
+          "sat61 [-]",
+          "gap clamp [-]",
+          "stroke clamp [-]",
+          "orbit rate [rad/s]",
+          "Omega [rad/s]"};
+}
+
+void CascadeController::output(const ControllerState& state, double* v) const {
+  const auto& s = static_cast<const CascadeState&>(state);
+  const TrajectoryState& tr = s.trajectory;
+  const bool prescribed = static_cast<bool>(o_.prescribed_target);
+  v[0] = static_cast<double>(static_cast<int>(tr.phase));
+  v[1] = prescribed || tr.phase != Phase::kInactive ? 1.0 : 0.0;
+  v[2] = tr.r;
+  v[3] = tr.r_N;
+  v[4] = tr.r_Nd;
+  v[5] = s.target.r(0);
+  v[6] = s.target.r(1);
+  v[7] = s.q_d(0);
+  v[8] = s.q_d(1);
+  v[9] = s.q_d(0) - s.q(0);
+  v[10] = s.q_d(1) - s.q(1);
+  v[11] = s.estimator.F_c(0);
+  v[12] = s.estimator.F_c(1);
+  v[13] = s.estimator.F_c.norm();
+  v[14] = s.F(0);
+  v[15] = s.F(1);
+  v[16] = s.i(0);
+  v[17] = s.i(1);
+  v[18] = s.saturated[0] ? 1.0 : 0.0;
+  v[19] = s.saturated[1] ? 1.0 : 0.0;
+  v[20] = tr.clamped_gap ? 1.0 : 0.0;
+  v[21] = s.stroke_clamped[0] || s.stroke_clamped[1] ? 1.0 : 0.0;
+  v[22] = tr.phi_dot;
+  v[23] = s.Omega;
+}
+
+}  // namespace rubsim::control

@@ -1,0 +1,410 @@
+// The cascade controller (controller/cascade.h) in closed loop with the engine: the tracking runs
+// of [T 2.6.1] (a 50 Hz circle of 0.4 mm, with and without a rotating disturbance of contact
+// size; feedback linearisation against the PID of [T Table 2.3]), current saturation and stroke
+// limit, independence of the engine step, a full catch-rub-release cycle of a Jeffcott rotor in
+// the ring (FL and PID, the contact-force estimate against the engine's contact force), the
+// HDF5 columns, no allocation, and the build-time checks.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+
+#include "controller/cascade.h"
+#include "engine/data.h"
+#include "engine/h5_series.h"
+#include "engine/model_builder.h"
+#include "engine/simulate.h"
+#include "engine/step.h"
+#include "tests/controller/bearing_plant.h"
+#include "tests/support/malloc_counter.h"
+
+using namespace rubsim;
+using namespace rubsim::control;
+
+namespace {
+
+constexpr double kW = 2.0 * M_PI * 50.0;  // [T Table 2.2]: 50 Hz
+constexpr double kR = 0.4e-3;             // 0.4 mm
+
+RingTarget circle(double t) {
+  const Eigen::Vector2d e(std::cos(kW * t), std::sin(kW * t)), e_t(-e(1), e(0));
+  return RingTarget{kR * e, kR * kW * e_t, -kR * kW * kW * e};
+}
+
+struct Tracking {
+  Eigen::Vector2d rms = Eigen::Vector2d::Zero();        ///< RMS of e = q_d - q per actuator [m]
+  Eigen::Vector2d peak = Eigen::Vector2d::Zero();       ///< peak |e| [m]
+  Eigen::Vector2d F_peak = Eigen::Vector2d::Zero();     ///< peak |F| of the actuators [N]
+  Eigen::Vector2d amplitude = Eigen::Vector2d::Zero();  ///< peak |q_d| [m]
+  double i_peak = 0.0;
+  std::vector<double> i;  ///< i60, i61 at every sample
+};
+
+/// The circle on the linkage stand-in, 0.3 s, statistics over the last 0.2 s (10 periods).
+Tracking track(ActuatorLaw law, double F_dist, double dt = 5e-5,
+               const BearingModel& m = test::asymmetric_bearing_model(), double t_end = 0.3,
+               const std::function<void(CascadeOptions&)>& tweak = {}) {
+  CascadeOptions o;
+  o.model = m;
+  o.law = law;
+  o.prescribed_target = circle;
+  if (tweak) tweak(o);
+  auto controller = std::make_shared<CascadeController>(o);
+  test::BearingPlantOptions po;
+  po.plant = m;
+  po.dt = dt;
+  // A contact force on the ring points from its centre to the rotor: -e for the ring at +e.
+  if (F_dist > 0.0)
+    po.ring_load = [F_dist](double t) { return Eigen::Vector2d(-F_dist * circle(t).r / kR); };
+  const test::BearingPlant plant = test::make_bearing_plant(po, controller);
+  Data data = make_data(plant.model);
+  Tracking r;
+  long samples = 0, n = 0;
+  const long steps = std::lround(t_end / dt);
+  for (long s = 0; s < steps; ++s) {
+    step(plant.model, data);
+    const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
+    if (st.samples == samples) continue;
+    samples = st.samples;
+    r.i.push_back(st.i(0));
+    r.i.push_back(st.i(1));
+    if (data.t < t_end - 0.2 - 1e-12) continue;
+    const Eigen::Vector2d e = st.q_d - st.q;
+    r.rms += e.cwiseAbs2();
+    r.peak = r.peak.cwiseMax(e.cwiseAbs());
+    r.F_peak = r.F_peak.cwiseMax((m.k_i_lin * st.i).cwiseAbs());
+    r.amplitude = r.amplitude.cwiseMax(st.q_d.cwiseAbs());
+    r.i_peak = std::max(r.i_peak, st.i.cwiseAbs().maxCoeff());
+    ++n;
+  }
+  r.rms = (r.rms / static_cast<double>(n)).cwiseSqrt();
+  return r;
+}
+
+void print(const char* what, const Tracking& r) {
+  std::printf(
+      "[tracking] %-34s rms e60 %6.2f um, e61 %6.2f um | peak e60 %6.2f um, e61 %6.2f um | peak "
+      "F60 %6.1f N, F61 %6.1f N\n",
+      what, r.rms(0) * 1e6, r.rms(1) * 1e6, r.peak(0) * 1e6, r.peak(1) * 1e6, r.F_peak(0),
+      r.F_peak(1));
+}
+
+}  // namespace
+
+TEST_CASE("tracking of a 50 Hz circle of 0.4 mm: FL equal on both actuators, PID worse on 61",
+          "[controller][tracking]") {
+  const Tracking fl = track(ActuatorLaw::kFeedbackLinearisation, 0.0);
+  const Tracking pid = track(ActuatorLaw::kPid, 0.0);
+  const Tracking fl_d = track(ActuatorLaw::kFeedbackLinearisation, 50.0);
+  const Tracking pid_d = track(ActuatorLaw::kPid, 50.0);
+  print("FL, no disturbance", fl);
+  print("PID, no disturbance", pid);
+  print("FL, 50 N rotating disturbance", fl_d);
+  print("PID, 50 N rotating disturbance", pid_d);
+  const BearingModel m = test::asymmetric_bearing_model();
+  const Tracking fl_noff = track(ActuatorLaw::kFeedbackLinearisation, 0.0, 5e-5, m, 0.3,
+                                 [](CascadeOptions& o) { o.acceleration_feedforward = false; });
+  const Tracking fl_cont =
+      track(ActuatorLaw::kFeedbackLinearisation, 0.0, 5e-5, m, 0.3,
+            [](CascadeOptions& o) { o.gain_design = GainDesign::kContinuous; });
+  print("FL as [T 2.94], no q''_d feedforward", fl_noff);
+  print("FL, continuous gains [T 2.98]", fl_cont);
+  std::printf("[tracking] target amplitudes x60 %.3f mm, x61 %.3f mm\n", fl.amplitude(0) * 1e3,
+              fl.amplitude(1) * 1e3);
+  // Comparable amplitudes (the test's J has columns of about unit length).
+  CHECK(fl.amplitude(0) == Approx(fl.amplitude(1)).epsilon(0.1));
+  // [T Fig. 2.17]: the FL error is almost equal at both actuators ...
+  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(0.5));
+  // ... and far below the PID's; [T Fig. 2.13]: the PID does not match the target on actuator 61.
+  CHECK(fl.rms.maxCoeff() < 0.5 * pid.rms.minCoeff());
+  CHECK(pid.rms(1) > 2.0 * pid.rms(0));
+  CHECK(pid.rms(1) > 0.1 * kR);
+  // Without the acceleration feedforward (C9) the error is the (2.96) response: far larger.
+  CHECK(fl_noff.rms.minCoeff() > 5.0 * fl.rms.maxCoeff());
+  // With the disturbance both stay stable within the actuators' range; FL is better on 61.
+  CHECK(pid_d.rms(1) > pid_d.rms(0));
+  CHECK(fl_d.rms(1) < pid_d.rms(1));
+  CHECK(fl_d.i_peak < 5.0);
+  CHECK(pid_d.i_peak < 5.0);
+}
+
+TEST_CASE("controller outputs do not depend on the engine step for fixed T_c", "[controller][dt]") {
+  // FL with the disturbance, dt = T_c / 2 and T_c / 10: the current commands sample by sample.
+  const Tracking a =
+      track(ActuatorLaw::kFeedbackLinearisation, 50.0, 1e-4, test::asymmetric_bearing_model(), 0.1);
+  const Tracking b =
+      track(ActuatorLaw::kFeedbackLinearisation, 50.0, 2e-5, test::asymmetric_bearing_model(), 0.1);
+  REQUIRE(a.i.size() == b.i.size());
+  double d = 0.0, peak = 0.0;
+  for (size_t k = 0; k < a.i.size(); ++k) {
+    d = std::max(d, std::abs(a.i[k] - b.i[k]));
+    peak = std::max(peak, std::abs(b.i[k]));
+  }
+  INFO("max current difference " << d << " A of " << peak << " A");
+  CHECK(d < 0.01 * peak);
+}
+
+TEST_CASE("current saturation and stroke limit are respected and reported",
+          "[controller][saturation]") {
+  BearingModel m = test::asymmetric_bearing_model();
+  SECTION("current clamp") {
+    m.i_max = 0.5;  // 95 N: below the 200 N the circle needs on actuator 61
+    CascadeOptions o;
+    o.model = m;
+    o.prescribed_target = circle;
+    auto controller = std::make_shared<CascadeController>(o);
+    test::BearingPlantOptions po;
+    po.plant = m;
+    const test::BearingPlant plant = test::make_bearing_plant(po, controller);
+    Data data = make_data(plant.model);
+    std::vector<double> row(controller->output_labels().size());
+    const auto labels = controller->output_labels();
+    const size_t col_sat61 =
+        static_cast<size_t>(std::find(labels.begin(), labels.end(), "sat61 [-]") - labels.begin());
+    int flagged = 0;
+    for (int s = 0; s < 2000; ++s) {
+      step(plant.model, data);
+      const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
+      CHECK(std::abs(data.signals(0)) <= 0.5);
+      CHECK(std::abs(data.signals(1)) <= 0.5);
+      controller->output(st, row.data());
+      if (row[col_sat61] == 1.0) ++flagged;
+    }
+    const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
+    CHECK(st.saturated_samples[1] > 0);
+    CHECK(flagged > 0);
+  }
+  SECTION("stroke clamp of the actuator target") {
+    m.stroke = 0.3e-3;  // below the 0.4 mm circle
+    CascadeOptions o;
+    o.model = m;
+    o.prescribed_target = circle;
+    auto controller = std::make_shared<CascadeController>(o);
+    test::BearingPlantOptions po;
+    po.plant = m;
+    const test::BearingPlant plant = test::make_bearing_plant(po, controller);
+    Data data = make_data(plant.model);
+    for (int s = 0; s < 2000; ++s) {
+      step(plant.model, data);
+      const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
+      CHECK(st.q_d.cwiseAbs().maxCoeff() <= m.stroke);
+    }
+    CHECK(static_cast<const CascadeState&>(*data.controllers[0].state).stroke_clamp_samples > 0);
+  }
+}
+
+namespace {
+
+/// The Jeffcott rotor of bearing_plant.h (2 kg, 50 Hz) at 600 rpm in the ring of a linkage
+/// stand-in heavier than the rotor (6 and 10 kg, J = I); unbalance ramped up from 0.02 s, down from
+/// 0.25 s. Statistics of the steady contact over 0.1 ... 0.25 s.
+struct RubRun {
+  std::vector<Phase> phases;             ///< the phases in the order they were entered
+  double r_max_controlled = 0.0;         ///< peak rotor deflection while active [m]
+  double la_min = 1e300, la_max = 0.0;   ///< la_N range in steady contact [N]
+  double la_mean = 0.0, est_mean = 0.0;  ///< mean la_N and |F_c est| in steady contact [N]
+  double est_rms = 0.0;                  ///< rms |F_c est - F_c| in steady contact [N]
+  double t_on = 0.0, t_off = 0.0;
+  long saturated = 0, gap_clamps = 0;
+  double integral_change_in_contact = 0.0;  ///< PID: largest integral change in contact [m s]
+};
+
+/// The rub plant with the cascade controller "cascade".
+test::BearingPlant rub_plant(double F_u, double noise_q = 0.0, double output_interval = 0.0,
+                             ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation,
+                             double k_perm = 5e5) {
+  BearingModel m;
+  m.M << 6.0, 0.5, 0.5, 10.0;
+  m.D << 30.0, 5.0, 5.0, 60.0;
+  m.C << 3e4, 4e3, 4e3, 6e4;
+  m.J.setIdentity();
+  CascadeOptions o;
+  o.model = m;
+  o.trajectory.delta0 = 0.3e-3;
+  o.trajectory.r_limit = 0.15e-3;
+  o.trajectory.r_release = 0.08e-3;
+  o.trajectory.A = 0.02;
+  o.trajectory.f_perm = 20.0;
+  o.trajectory.k_perm = k_perm;  // FL: about the loop's static stiffness M k0 (4e5 ... 6.8e5 N/m)
+  o.trajectory.v_return = 0.01;
+  o.law = law;
+  test::BearingPlantOptions po;
+  po.plant = m;
+  po.dt = 5e-5;
+  po.t_end = 0.45;
+  po.output_interval = output_interval;
+  po.jeffcott = true;
+  po.Omega = 2.0 * M_PI * 10.0;
+  po.rotor.F_u = F_u;
+  po.rotor.t_off = 0.25;
+  po.noise_q = noise_q;
+  return test::make_bearing_plant(po, std::make_shared<CascadeController>(o));
+}
+
+RubRun rub_cycle(double F_u, double noise_q = 0.0,
+                 ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation, double k_perm = 5e5) {
+  const test::BearingPlant plant = rub_plant(F_u, noise_q, 0.0, law, k_perm);
+  const double dt = plant.model.options.dt, t_off = 0.25;
+  Data data = make_data(plant.model);
+  RubRun r;
+  long n = 0;
+  std::array<double, 2> integral_on_contact{};
+  const int row = plant.model.contact_row[static_cast<size_t>(plant.contact)];
+  const int rotor_q = plant.model.bodies[static_cast<size_t>(plant.rotor)].q_offset;
+  for (int s = 0; s < 9000; ++s) {
+    step(plant.model, data);
+    const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
+    const Phase ph = st.trajectory.phase;
+    if (r.phases.empty() || r.phases.back() != ph) {
+      r.phases.push_back(ph);
+      if (ph == Phase::kContact) integral_on_contact = {st.pid[0].integral, st.pid[1].integral};
+    }
+    if (ph == Phase::kContact)
+      for (size_t j = 0; j < 2; ++j)
+        r.integral_change_in_contact = std::max(
+            r.integral_change_in_contact, std::abs(st.pid[j].integral - integral_on_contact[j]));
+    const Eigen::Vector2d r_r = data.q.segment<2>(rotor_q), r_a = data.q.segment<2>(0);
+    const double la_N = data.La(row) / dt;
+    if (ph != Phase::kInactive) r.r_max_controlled = std::max(r.r_max_controlled, r_r.norm());
+    if (data.t > 0.1 && data.t < t_off) {
+      // The contact force on the ring points from its centre to the rotor's.
+      const Eigen::Vector2d F_c = la_N * (r_r - r_a).normalized();
+      r.la_min = std::min(r.la_min, la_N);
+      r.la_max = std::max(r.la_max, la_N);
+      r.la_mean += la_N;
+      r.est_mean += st.estimator.F_c.norm();
+      r.est_rms += (st.estimator.F_c - F_c).squaredNorm();
+      ++n;
+    }
+    r.saturated = st.saturated_samples[0] + st.saturated_samples[1];
+    r.gap_clamps = st.gap_clamp_samples;
+    r.t_on = st.trajectory.t_on;
+    r.t_off = st.trajectory.t_off;
+  }
+  r.la_mean /= static_cast<double>(n);
+  r.est_mean /= static_cast<double>(n);
+  r.est_rms = std::sqrt(r.est_rms / static_cast<double>(n));
+  return r;
+}
+
+void print(const char* what, const RubRun& r) {
+  std::printf(
+      "[rub] %s: on at %.4f s, back to phase 0 at %.4f s; peak deflection %.1f um; steady la_N "
+      "%.1f ... %.1f N, "
+      "mean %.1f N, mean |F_c est| %.1f N, rms |est - true| %.2f N; gap clamps %ld, saturated "
+      "samples %ld\n",
+      what, r.t_on, r.t_off, r.r_max_controlled * 1e6, r.la_min, r.la_max, r.la_mean, r.est_mean,
+      r.est_rms, r.gap_clamps, r.saturated);
+}
+
+const std::vector<Phase> kCycle{Phase::kInactive, Phase::kApproach, Phase::kContact,
+                                Phase::kRelease, Phase::kInactive};
+
+}  // namespace
+
+TEST_CASE("a Jeffcott rotor is caught, rubs at the target force, and is released",
+          "[controller][rub]") {
+  SECTION("free orbit 0.31 mm: caught below the clearance, held at f_perm = 20 N") {
+    const RubRun r = rub_cycle(60.0);
+    print("F_u 60 N", r);
+    CHECK(r.phases == kCycle);
+    CHECK(r.t_on > 0.02);
+    CHECK(r.t_on < 0.05);
+    CHECK(r.t_off > 0.25);
+    CHECK(r.r_max_controlled < 0.3e-3);  // the rotor deflection stays below the gap
+    CHECK(r.la_min > 0.0);               // permanent contact (synchronous full annular rub)
+    CHECK(r.la_mean == Approx(20.0).epsilon(0.2));
+    CHECK(r.est_mean == Approx(r.la_mean).epsilon(0.05));  // [T 4.1] estimate against the engine
+    CHECK(r.est_rms < 0.15 * r.la_mean);  // the filter's lag on the force turning at 10 Hz
+    CHECK(r.saturated == 0);
+  }
+  SECTION("free orbit 0.52 mm: the target is clamped concentric; the ring's compliance decides") {
+    const RubRun r = rub_cycle(100.0);
+    print("F_u 100 N", r);
+    CHECK(r.phases == kCycle);
+    CHECK(r.gap_clamps > 0);
+    CHECK(r.la_min > 0.0);
+    // Beyond delta0 by no more than the contact force over the ring loop's stiffness M k0.
+    CHECK(r.r_max_controlled < 0.3e-3 + r.la_max / (6.0 * 67541.7) + 5e-6);
+  }
+  SECTION("PID [T Table 2.3], integral part off in contact") {
+    const RubRun r = rub_cycle(60.0, 0.0, ActuatorLaw::kPid, 8e5);  // k_perm about P
+    print("F_u 60 N, PID", r);
+    CHECK(r.phases == kCycle);
+    CHECK(r.integral_change_in_contact == 0.0);
+    CHECK(r.r_max_controlled < 0.3e-3);
+  }
+  SECTION("with 1 um probe noise") {
+    const RubRun r = rub_cycle(60.0, 1e-6);
+    print("F_u 60 N, 1 um noise", r);
+    CHECK(r.phases == kCycle);
+    CHECK(r.la_mean == Approx(20.0).epsilon(0.2));
+  }
+}
+
+TEST_CASE("the controller's columns go to controllers/<name> in the HDF5 output",
+          "[controller][output]") {
+  const test::BearingPlant plant = rub_plant(60.0, 0.0, 1e-3);
+  Data data = make_data(plant.model);
+  RunOptions run;
+  run.output_path = std::string(RUBSIM_BINARY_DIR) + "/cascade_rub.h5";
+  simulate(plant.model, data, run);
+  const std::vector<std::string> labels =
+      read_column_labels(run.output_path, "controllers/cascade");
+  const auto& c = static_cast<const CascadeController&>(*plant.model.controllers[0].controller);
+  REQUIRE(labels.size() == c.output_labels().size() + 1);
+  CHECK(labels[0] == "time");
+  CHECK(labels[1] == "phase [-]");
+  const Eigen::MatrixXd series = read_series(run.output_path, "controllers/cascade");
+  REQUIRE(series.rows() > 400);
+  std::vector<double> phases{series(0, 1)};
+  for (Eigen::Index i = 1; i < series.rows(); ++i)
+    if (series(i, 1) != phases.back()) phases.push_back(series(i, 1));
+  CHECK(phases == std::vector<double>{0.0, 1.0, 2.0, 3.0, 0.0});
+  const auto col = [&](const char* name) {
+    return static_cast<Eigen::Index>(std::find(labels.begin(), labels.end(), name) -
+                                     labels.begin());
+  };
+  CHECK(series.col(col("active [-]")).maxCoeff() == 1.0);
+  CHECK(series.col(col("|F_c| est [N]")).maxCoeff() > 10.0);
+}
+
+TEST_CASE("the step with the cascade controller allocates nothing", "[controller][alloc]") {
+  CascadeOptions o;
+  o.model = test::asymmetric_bearing_model();
+  test::BearingPlantOptions po;
+  po.plant = o.model;
+  po.rotor_orbit = [](double t) {
+    return Eigen::Vector2d(0.2e-3 * std::cos(300.0 * t), 0.2e-3 * std::sin(300.0 * t));
+  };
+  po.noise_q = 1e-7;
+  const test::BearingPlant plant =
+      test::make_bearing_plant(po, std::make_shared<CascadeController>(o));
+  Data data = make_data(plant.model);
+  for (int i = 0; i < 10; ++i) step(plant.model, data);
+  test::count_mallocs(true);
+  for (int i = 0; i < 2000; ++i) step(plant.model, data);
+  test::count_mallocs(false);
+  CHECK(test::malloc_count() == 0);
+  CHECK(static_cast<const CascadeState&>(*data.controllers[0].state).trajectory.phase !=
+        Phase::kInactive);
+}
+
+TEST_CASE("wrong sensor counts and periods are refused when the model is built",
+          "[controller][build]") {
+  CascadeOptions o;
+  o.name = "aab";
+  auto c = std::make_shared<CascadeController>(o);
+  ModelBuilder b;
+  b.add_planar_body("m", 1.0, 1.0, Eigen::Vector3d::Zero());
+  const int s0 = b.add_signal("i60"), s1 = b.add_signal("i61");
+  b.add_controller(c, 2e-4, {}, {s0, s1});
+  CHECK_THROWS_WITH(b.build(), Catch::Contains("controller 'aab'") && Catch::Contains("sensors"));
+  test::BearingPlantOptions po;
+  po.plant = o.model;
+  po.T_c = 4e-4;
+  CHECK_THROWS_WITH(test::make_bearing_plant(po, c),
+                    Catch::Contains("controller 'aab'") && Catch::Contains("T_c"));
+}

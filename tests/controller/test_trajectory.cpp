@@ -1,0 +1,190 @@
+// The activation routine and target trajectory (controller/trajectory.h) on scripted measurement
+// sequences in plain numbers: switch-on within one sample, the phases in order, hysteresis, the
+// clamp that keeps the rotor deflection within delta0, latency compensation.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "controller/trajectory.h"
+
+using namespace rubsim::control;
+
+namespace {
+
+constexpr double kTc = 2e-4;
+
+TrajectoryParams params() {
+  TrajectoryParams p;
+  p.delta0 = 0.3e-3;
+  p.r_limit = 0.15e-3;
+  p.r_release = 0.1e-3;
+  p.t_release = 0.01;
+  p.A = 0.02;
+  p.f_perm = 20.0;
+  p.k_perm = 2e5;
+  p.v_return = 0.01;
+  p.latency = 0.0;
+  return p;
+}
+
+/// A synchronous orbit of radius r at angle Omega t.
+Eigen::Vector2d orbit(double r, double Omega, double t) {
+  return r * Eigen::Vector2d(std::cos(Omega * t), std::sin(Omega * t));
+}
+
+}  // namespace
+
+TEST_CASE("activation: off below r_limit, on at the first sample above it",
+          "[controller][trajectory]") {
+  const TrajectoryParams p = params();
+  TrajectoryState s;
+  RingTarget target;
+  // The deflection grows by 1 um per sample from 0.1 mm; r_limit = 0.15 mm is crossed between
+  // samples 50 and 51.
+  int first_on = -1;
+  for (int k = 0; k <= 80; ++k) {
+    TrajectoryMeasurement y;
+    y.r_r = orbit(0.1e-3 + k * 1e-6 + 0.5e-6, 100.0, k * kTc);
+    trajectory_update(p, kTc, k * kTc, y, s, target);
+    if (y.r_r.norm() <= p.r_limit) {
+      CHECK(s.phase == Phase::kInactive);
+      CHECK(target.r.norm() == 0.0);
+    } else if (first_on < 0) {
+      first_on = k;
+      CHECK(s.phase == Phase::kApproach);
+      CHECK(s.t_on == Approx(k * kTc));
+      // (C18): from the measured r_N, one step on.
+      CHECK(s.r_Nd == Approx(y.r_r.norm() + p.A * kTc));
+    }
+  }
+  CHECK(first_on == 50);
+  CHECK(s.activations == 1);
+}
+
+TEST_CASE("phases advance in order 0, 1, 2, 3, 0 on a scripted catch and release",
+          "[controller][trajectory]") {
+  const TrajectoryParams p = params();
+  TrajectoryState s;
+  RingTarget target;
+  const double Omega = 2.0 * M_PI * 20.0;
+  std::vector<Phase> sequence{Phase::kInactive};
+  Eigen::Vector2d r_a = Eigen::Vector2d::Zero();  // the ring follows its target exactly
+  double max_rho = -1.0, min_rho = 1.0;
+  for (int k = 0; k < 2500; ++k) {
+    const double t = k * kTc;
+    // Rotor deflection: 0.05 mm, a load raises it to 0.25 mm from t = 0.02 s, gone at t = 0.2 s.
+    const double r = t < 0.02 ? 0.05e-3 : t < 0.2 ? 0.25e-3 : 0.05e-3;
+    TrajectoryMeasurement y;
+    y.r_r = orbit(r, Omega, t);
+    y.r_a = r_a;
+    trajectory_update(p, kTc, t, y, s, target);
+    r_a = target.r;
+    if (s.phase != sequence.back()) sequence.push_back(s.phase);
+    max_rho = std::max(max_rho, s.rho);
+    if (t < 0.2) min_rho = std::min(min_rho, s.rho);
+    // (C21): the wall never nearer the centre than r_release.
+    CHECK(s.rho >= p.r_release - p.delta0);
+    if (s.phase == Phase::kContact) {
+      CHECK(t > 0.02);
+      CHECK(t < 0.2 + p.t_release + kTc);
+    }
+  }
+  const std::vector<Phase> expected{Phase::kInactive, Phase::kApproach, Phase::kContact,
+                                    Phase::kRelease, Phase::kInactive};
+  CHECK(sequence == expected);
+  CHECK(max_rho <= 0.0);  // (C21)
+  // In contact r_Nd reaches delta0 + f_perm / k_perm and the ring sits opposite the rotor.
+  CHECK(min_rho == Approx(0.25e-3 - p.delta0 - p.f_perm / p.k_perm).margin(1e-6));
+  CHECK(s.t_off > 0.2 + p.t_release);
+  CHECK(target.r.norm() == 0.0);
+}
+
+TEST_CASE("hysteresis: a deflection between r_release and r_limit changes nothing",
+          "[controller][trajectory]") {
+  const TrajectoryParams p = params();
+  TrajectoryState s;
+  RingTarget target;
+  for (int k = 0; k < 2000; ++k) {
+    TrajectoryMeasurement y;
+    // Above r_limit for 0.01 s, then oscillating between r_release and r_limit.
+    const double r = k < 50 ? 0.2e-3 : 0.125e-3 + 0.02e-3 * std::sin(0.05 * k);
+    y.r_r = orbit(r, 200.0, k * kTc);
+    trajectory_update(p, kTc, k * kTc, y, s, target);
+  }
+  CHECK(s.phase == Phase::kApproach);
+  CHECK(s.activations == 1);
+  // A short dip below r_release (shorter than t_release) does not release either.
+  for (int k = 2000; k < 2030; ++k) {
+    TrajectoryMeasurement y;
+    y.r_r = orbit(0.05e-3, 200.0, k * kTc);
+    trajectory_update(p, kTc, k * kTc, y, s, target);
+  }
+  CHECK(s.phase == Phase::kApproach);
+}
+
+TEST_CASE("the target never lets the rotor deflection exceed delta0 (C21)",
+          "[controller][trajectory]") {
+  const TrajectoryParams p = params();
+  TrajectoryState s;
+  RingTarget target;
+  // A rotor pushed far beyond the clearance: the ring target is clamped to the concentric
+  // position instead of following it outwards; the ring wall in the rotor's direction,
+  // rho + delta0, stays within delta0 at every sample.
+  int clamped = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const double t = k * kTc;
+    const double r = 0.05e-3 + 0.6e-3 * std::min(1.0, t / 0.2);  // grows to 0.65 mm
+    TrajectoryMeasurement y;
+    y.r_r = orbit(r, 150.0, t);
+    y.r_a = target.r;
+    trajectory_update(p, kTc, t, y, s, target);
+    const Eigen::Vector2d e = y.r_r.normalized();
+    CHECK(target.r.dot(e) <= 1e-15);  // the wall in the rotor's direction: rho + delta0 <= delta0
+    CHECK(target.r.norm() <= p.r_a_max + 1e-15);
+    if (s.clamped_gap) ++clamped;
+  }
+  CHECK(clamped > 0);
+  CHECK(s.phase == Phase::kContact);
+}
+
+TEST_CASE("latency compensation extrapolates the rotor angle by l T_c phi'",
+          "[controller][trajectory]") {
+  TrajectoryParams p = params();
+  p.tau_rate = 0.0;
+  p.latency = 3.0;
+  const double Omega = 300.0;
+  TrajectoryState s;
+  RingTarget target;
+  for (int k = 0; k < 100; ++k) {
+    TrajectoryMeasurement y;
+    y.r_r = orbit(0.2e-3, Omega, k * kTc);
+    trajectory_update(p, kTc, k * kTc, y, s, target);
+  }
+  const double t = 99 * kTc;
+  CHECK(s.phi_dot == Approx(Omega).epsilon(1e-9));
+  CHECK(std::remainder(s.phi_c - Omega * (t + 3.0 * kTc), 2.0 * M_PI) == Approx(0.0).margin(1e-9));
+  // The target is synchronised with the compensated angle (C20): opposite the rotor.
+  CHECK(std::remainder(std::atan2(-target.r(1), -target.r(0)) - s.phi_c, 2.0 * M_PI) ==
+        Approx(0.0).margin(1e-9));
+  // With the shaft speed instead of the measured orbit rate.
+  p.orbit_rate_from_shaft_speed = true;
+  TrajectoryMeasurement y;
+  y.r_r = orbit(0.2e-3, Omega, 100 * kTc);
+  y.Omega = 123.0;
+  trajectory_update(p, kTc, 100 * kTc, y, s, target);
+  CHECK(s.phi_dot == 123.0);
+}
+
+TEST_CASE("inadmissible trajectory parameters are refused with the parameter named",
+          "[controller][trajectory]") {
+  TrajectoryParams p = params();
+  p.r_limit = 0.4e-3;
+  CHECK_THROWS_WITH(validate(p, "controller 'c'"),
+                    Catch::Contains("controller 'c'") && Catch::Contains("r_limit"));
+  p = params();
+  p.r_release = 0.2e-3;
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("r_release"));
+  p = params();
+  p.k_perm = 0.0;
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("k_perm"));
+}
