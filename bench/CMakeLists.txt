@@ -10,3 +10,9 @@ target_link_libraries(bench_step PRIVATE benchmark::benchmark rubsim_engine rubs
 # Rotor rubbing in a ring: shafts of 10, 100, 1000 elements, the 12 mm rig full and reduced.
 add_executable(bench_rotor bench_rotor.cpp)
 target_link_libraries(bench_rotor PRIVATE benchmark::benchmark rubsim_rotor_element rubsim_flags)
+
+# Peer comparison with Siconos (issue 6 cross-check, issue 7 target 2): only when Siconos is found.
+include(${PROJECT_SOURCE_DIR}/bench/siconos/siconos.cmake)
+if(TARGET rubsim_siconos_peer)
+  add_subdirectory(siconos)
+endif()

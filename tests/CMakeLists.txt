@@ -33,3 +33,7 @@ add_subdirectory(rotor)
 add_subdirectory(controller)
 add_subdirectory(app)
 add_subdirectory(scripts)
+
+# Peer cross-check with Siconos (optional: skipped with a message when Siconos is not found).
+include(${PROJECT_SOURCE_DIR}/bench/siconos/siconos.cmake)
+add_subdirectory(siconos)
