@@ -3,10 +3,13 @@
 //
 //   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--quiet]
 //   rubsim modal SCENARIO [-o FILE] [--speeds A:B:N] [--modes N] [--quiet]
+//   rubsim sweep SWEEP [-o DIR] [-j N] [--retry-failed] [--quiet]      (app/sweep_command.h)
+//   rubsim runup RESULT [RUNDOWN] --rub SPEC [--bin-width W] [-o CSV]  (app/sweep_command.h)
 //   rubsim --version
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
-// (solver failure under policy `stop`, non-finite state, output trouble during the run).
+// (solver failure under policy `stop`, non-finite state, output trouble during the run; for
+// `sweep`: a case failed, the summary says which).
 // Errors are one line on stderr, "rubsim: error: ...".
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -20,6 +23,7 @@
 #include "app/modal_command.h"
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
+#include "app/sweep_command.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
 #include "engine/simulate.h"
@@ -158,6 +162,10 @@ int main(int argc, char** argv) {
   add_run_command(app, run_args);
   ModalArgs modal_args;
   add_modal_command(app, modal_args);
+  rubsim::SweepArgs sweep_args;
+  rubsim::add_sweep_command(app, sweep_args);
+  rubsim::RunUpArgs runup_args;
+  rubsim::add_runup_command(app, runup_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -172,6 +180,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("modal")) return modal_command(modal_args);
+    if (app.got_subcommand("sweep")) return rubsim::sweep_command(sweep_args);
+    if (app.got_subcommand("runup")) return rubsim::runup_command(runup_args);
   } catch (const rubsim::ScenarioError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const InputError& e) {

@@ -12,3 +12,34 @@ if(RUBSIM_BUILD_TESTS)
            COMMAND example_custom_controller ${CMAKE_BINARY_DIR}/examples/custom_controller.h5)
   set_tests_properties(example_custom_controller PROPERTIES LABELS example TIMEOUT 120)
 endif()
+
+# Parameter studies (examples/studies, docs/sweeps.md), in CI: the short sweep over the
+# disk-in-ring scenario (4 cases, -j 2; its summary feeds the regime-map plot test in tests/app)
+# and the Jeffcott run-up / run-down with its analysis. Started from a clean output folder, so
+# that an edited sweep file is not refused as another sweep.
+if(RUBSIM_BUILD_TESTS)
+  enable_testing()
+  set(studies ${PROJECT_SOURCE_DIR}/examples/studies)
+  set(studies_out ${CMAKE_BINARY_DIR}/examples)
+  add_test(NAME example_sweep_disk_in_ring_clean
+           COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_out}/disk_in_ring_sweep)
+  set_tests_properties(example_sweep_disk_in_ring_clean PROPERTIES
+                       FIXTURES_SETUP example_sweep_disk_in_ring_clean LABELS example)
+  add_test(NAME example_sweep_disk_in_ring
+           COMMAND rubsim sweep ${studies}/disk_in_ring.sweep.yaml
+                   -o ${studies_out}/disk_in_ring_sweep -j 2 --quiet)
+  set_tests_properties(example_sweep_disk_in_ring PROPERTIES
+                       FIXTURES_REQUIRED example_sweep_disk_in_ring_clean
+                       FIXTURES_SETUP example_sweep_disk_in_ring TIMEOUT 300 LABELS example)
+  add_test(NAME example_runup_jeffcott
+           COMMAND rubsim run ${studies}/jeffcott_runup.yaml -o ${studies_out}/jeffcott_runup.h5
+                   --quiet)
+  set_tests_properties(example_runup_jeffcott PROPERTIES
+                       FIXTURES_SETUP example_runup_jeffcott TIMEOUT 300 LABELS example)
+  add_test(NAME example_runup_jeffcott_analysis
+           COMMAND rubsim runup ${studies_out}/jeffcott_runup.h5
+                   --rub "{disk_frame: jeffcott/node1, ring_frame: ring, contact: rub, clearance: 0.5e-3}"
+                   -o ${studies_out}/jeffcott_runup.csv)
+  set_tests_properties(example_runup_jeffcott_analysis PROPERTIES
+                       FIXTURES_REQUIRED example_runup_jeffcott TIMEOUT 120 LABELS example)
+endif()

@@ -26,3 +26,26 @@ foreach(rig rig12 rig40)
                    -o ${CMAKE_BINARY_DIR}/examples/${rig}_modal.h5 --quiet)
   set_tests_properties(modal_${rig} PROPERTIES TIMEOUT 120 LABELS example)
 endforeach()
+
+# Parameter studies (issue 8): sweep files, `rubsim sweep` locally (-j) and under mpirun, resume
+# after a kill, regime maps of the Jeffcott rotor, run-up / run-down analysis.
+rubsim_add_test(test_app_sweep SOURCES test_sweep.cpp test_sweep_map.cpp test_runup.cpp
+                LIBS rubsim_app_lib rubsim_hdf5)
+target_compile_definitions(test_app_sweep PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
+                           RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+if(RUBSIM_WITH_MPI AND RUBSIM_MPIEXEC)
+  # `mpirun --allow-run-as-root --oversubscribe -np 2 rubsim sweep ...` (CI runs as root).
+  target_compile_definitions(test_app_sweep PRIVATE RUBSIM_TEST_MPIEXEC="${RUBSIM_MPIEXEC}")
+endif()
+add_dependencies(test_app_sweep rubsim)
+
+# scripts/plot_regime_map.py on the summary of the CI example sweep (examples/CMakeLists.txt):
+# PNGs of the expected pixel size, errors that name the file. Debian's /usr/bin/python3 with
+# python3-h5py, python3-matplotlib, python3-numpy (a missing module FAILS, scripts/setup).
+add_test(NAME app_plot_regime_map
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_regime_map.py
+                 ${PROJECT_SOURCE_DIR}/scripts
+                 ${CMAKE_BINARY_DIR}/examples/disk_in_ring_sweep/summary.h5
+                 ${CMAKE_CURRENT_BINARY_DIR}/regime_map_png)
+set_tests_properties(app_plot_regime_map PROPERTIES
+                     FIXTURES_REQUIRED example_sweep_disk_in_ring TIMEOUT 300 LABELS scripts)
