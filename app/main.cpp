@@ -85,9 +85,13 @@ int run_command(const RunArgs& args) {
   rubsim::RunOptions run;
   run.output_path = writes ? output : "";
   run.progress = !args.quiet;
+  // Rotor-ring models: rub state per revolution into observers/rub_state and the summary.
+  rubsim::RunRubAnalysis rub(model);
+  if (rub.active()) run.observer = rub.observer(run.observer);
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
+  const std::string rub_summary = rub.finish(writes ? output : "");
   if (!args.quiet) {
-    std::cout << rubsim::format_summary(summary) << "output:                "
+    std::cout << rubsim::format_summary(summary) << rub_summary << "output:                "
               << (writes ? output : "none (output_interval: 0)") << "\n";
   }
   return kExitOk;

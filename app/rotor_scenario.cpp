@@ -1,9 +1,12 @@
 #include "app/rotor_scenario.h"
 
+#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +17,7 @@
 
 #include "app/scenario_yaml.h"
 #include "rotor/rigs.h"
+#include "rotor/rub_scenarios.h"
 
 namespace rubsim {
 
@@ -147,7 +151,173 @@ void for_each_item(const MapReader& m, const std::string& section, Fn fn) {
   }
 }
 
+rotor::RigLocation read_location(const MapReader& m) {
+  const std::string at = m.choice("at", {"magnetic-bearing-disk", "auxiliary-bearing-disk",
+                                         "big-disk"});
+  return at == "big-disk"                 ? rotor::RigLocation::kBigDisk
+         : at == "auxiliary-bearing-disk" ? rotor::RigLocation::kAuxiliaryBearingDisk
+                                          : rotor::RigLocation::kMagneticBearingDisk;
+}
+
+/// One item of `excitations` (X1)-(X3).
+rotor::RubExcitation read_excitation(const MapReader& m) {
+  rotor::RubExcitation x;
+  x.name = m.text("name");
+  const std::string kind = m.choice("kind", {"synchronous-load", "pulse", "unbalance"});
+  if (kind == "synchronous-load") {
+    m.allow({"name", "kind", "at", "t0", "force", "order", "phase", "ramp"},
+            "a synchronous-load excitation");
+    x.kind = rotor::RubExcitation::Kind::kSynchronousLoad;
+    x.force = m.number("force", "N");
+    if (!(x.force >= 0.0)) m.fail("force", "N", "must be >= 0 N, got " + num(x.force) + " N");
+    x.order = m.number("order", "-", 1.0);
+    x.phase = m.number("phase", "rad", 0.0);
+    x.ramp = m.number("ramp", "s", 0.0);
+    if (!(x.ramp >= 0.0)) m.fail("ramp", "s", "must be >= 0 s, got " + num(x.ramp) + " s");
+  } else if (kind == "pulse") {
+    m.allow({"name", "kind", "at", "t0", "force", "T"}, "a pulse excitation");
+    x.kind = rotor::RubExcitation::Kind::kPulse;
+    const std::vector<double> F = m.numbers("force", "N", {2});
+    x.F0 = Eigen::Vector2d(F[0], F[1]);
+    x.T = m.number("T", "s");
+    if (!(x.T > 0.0)) m.fail("T", "s", "must be > 0 s, got " + num(x.T) + " s");
+  } else {
+    m.allow({"name", "kind", "at", "t0", "m_e", "phase"}, "an unbalance excitation");
+    x.kind = rotor::RubExcitation::Kind::kUnbalance;
+    x.m_e = m.number("m_e", "kg m");
+    if (!(x.m_e >= 0.0)) m.fail("m_e", "kg m", "must be >= 0 kg m, got " + num(x.m_e) + " kg m");
+    x.phase = m.number("phase", "rad", 0.0);
+  }
+  x.at = read_location(m);
+  x.t0 = m.number("t0", "s");
+  return x;
+}
+
+void positive(const MapReader& m, const std::string& key, const std::string& unit, double value,
+              bool allow_zero = false) {
+  if (allow_zero ? value >= 0.0 : value > 0.0) return;
+  m.fail(key, unit, std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + " " + unit +
+                        ", got " + num(value) + " " + unit);
+}
+
 }  // namespace
+
+rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
+  const MapReader m = top.sub("rub_scenario", "rub_scenario");
+  m.allow({"case", "rig", "speed", "t_load", "ring", "contact", "drive", "excitations"},
+          "a rub scenario");
+  rotor::RubScenarioSpec spec;
+  const bool preset = m.has("case");
+  if (preset) {
+    Strings names;
+    for (rotor::RubScenarioKind k : rotor::rub_scenario_kinds())
+      names.push_back(rotor::to_string(k));
+    const std::string name = m.choice("case", names);
+    rotor::RubScenarioOptions so;
+    so.t_load = m.number("t_load", "s", so.t_load);
+    if (!(so.t_load >= 0.0)) m.fail("t_load", "s", "must be >= 0 s, got " + num(so.t_load));
+    so.t_end = so.t_load + 1.0;
+    spec = rotor::rub_scenario_spec(rotor::rub_scenario_kind(name), so);
+    spec.options.options = Options{};  // the file's `options` rule
+  } else {
+    if (!m.has("rig"))
+      m.fail_here("missing required key 'rig' (12mm or 40mm), or a preset 'case: NAME'");
+    if (!m.has("speed")) m.fail_here("missing required key 'speed [rad/s]'");
+    spec.name = "rub_scenario";
+    spec.description = "rub scenario (scenario file)";
+    spec.options.ring_support = rotor::RingSupport::kMounted;
+  }
+  if (m.has("rig")) spec.rig40 = m.choice("rig", {"12mm", "40mm"}) == "40mm";
+  if (m.has("speed")) spec.options.Omega = read_speed(m);
+  rotor::RigModelOptions& o = spec.options;
+  if (m.has("ring")) {
+    const MapReader r = m.sub("ring");
+    r.allow({"support", "clearance", "mass", "inertia", "k", "d", "arm"}, "the ring");
+    if (r.has("support")) {
+      const std::string support = r.choice("support", {"fixed", "mounted", "mounted-springs"});
+      o.ring_support = support == "fixed"     ? rotor::RingSupport::kFixed
+                       : support == "mounted" ? rotor::RingSupport::kMounted
+                                              : rotor::RingSupport::kMountedSprings;
+    }
+    o.clearance = r.number("clearance", "m", o.clearance);
+    positive(r, "clearance", "m", o.clearance);
+    o.ring_mass = r.number("mass", "kg", o.ring_mass);
+    positive(r, "mass", "kg", o.ring_mass);
+    o.ring_inertia = r.number("inertia", "kg m^2", o.ring_inertia);
+    positive(r, "inertia", "kg m^2", o.ring_inertia);
+    o.ring_k = r.number("k", "N/m", o.ring_k);
+    positive(r, "k", "N/m", o.ring_k);
+    o.ring_d = r.number("d", "N s/m", o.ring_d);
+    positive(r, "d", "N s/m", o.ring_d, true);
+    o.ring_mount_arm = r.number("arm", "m", o.ring_mount_arm);
+    positive(r, "arm", "m", o.ring_mount_arm);
+  }
+  if (m.has("contact")) {
+    const MapReader c = m.sub("contact");
+    const std::string law = c.choice("law", {"set-valued", "hunt-crossley"}, "set-valued");
+    if (law == "set-valued")
+      c.allow({"law", "friction", "mu", "e", "edge_planes"}, "a set-valued rub contact");
+    else
+      c.allow({"law", "friction", "mu", "edge_planes", "c_c", "alpha", "v_eps"},
+              "a Hunt-Crossley rub contact");
+    o.contact_law = law == "set-valued" ? rotor::RubContactLaw::kSetValued
+                                        : rotor::RubContactLaw::kHuntCrossley;
+    if (c.has("friction")) {
+      const std::string f = c.choice("friction", {"none", "planar", "spatial"});
+      o.friction = f == "planar"    ? FrictionKind::kPlanar
+                   : f == "spatial" ? FrictionKind::kSpatial
+                                    : FrictionKind::kNone;
+      if (f == "none" && c.has("mu"))
+        c.fail("mu", "-", "has no effect with friction: none; set friction: planar or spatial, "
+                          "or remove mu");
+      if (f == "none") o.mu = 0.0;
+    }
+    o.mu = c.number("mu", "-", o.mu);
+    positive(c, "mu", "-", o.mu, true);
+    o.e = c.number("e", "-", o.e);
+    if (!(o.e >= 0.0 && o.e <= 1.0)) c.fail("e", "-", "must be in [0, 1], got " + num(o.e));
+    o.edge_planes = c.boolean("edge_planes", o.edge_planes);
+    o.c_c = c.number("c_c", "N/m^(3/2)", o.c_c);
+    positive(c, "c_c", "N/m^(3/2)", o.c_c);
+    o.alpha = c.number("alpha", "s/m", o.alpha);
+    positive(c, "alpha", "s/m", o.alpha, true);
+    o.v_eps = c.number("v_eps", "m/s", o.v_eps);
+    positive(c, "v_eps", "m/s", o.v_eps);
+  }
+  if (m.has("drive")) {
+    const MapReader d = m.sub("drive");
+    d.allow({"k", "d"}, "the drive coupling");
+    o.k_drive = d.number("k", "N m/rad", o.k_drive);
+    positive(d, "k", "N m/rad", o.k_drive, true);
+    o.d_drive = d.number("d", "N m s/rad", o.d_drive);
+    positive(d, "d", "N m s/rad", o.d_drive, true);
+  }
+  if (m.has("excitations")) {
+    spec.excitations.clear();
+    const YAML::Node& list = m.required("excitations");
+    if (!list.IsNull() && !list.IsSequence())
+      m.fail("excitations", "", "expected a list (items starting with '- '), got " +
+                                    describe(list));
+    std::size_t i = 0;
+    for (const YAML::Node& item : list) {
+      const MapReader x(m.source(), item,
+                        m.where() + ": excitations[" + std::to_string(i++) + "]");
+      spec.excitations.push_back(read_excitation(x));
+      for (std::size_t j = 0; j + 1 < spec.excitations.size(); ++j)
+        if (spec.excitations[j].name == spec.excitations.back().name)
+          x.fail("name", "", "an excitation named '" + spec.excitations.back().name +
+                                 "' exists already");
+    }
+  }
+  if (!preset) {
+    // The analysis starts at the first switch-on (steps and pulses; ramps start at once).
+    double t_load = std::numeric_limits<double>::infinity();
+    for (const rotor::RubExcitation& x : spec.excitations)
+      if (x.ramp == 0.0) t_load = std::min(t_load, x.t0);
+    spec.t_load = m.number("t_load", "s", std::isfinite(t_load) ? t_load : 0.0);
+  }
+  return spec;
+}
 
 RotorScenario read_rotor_section(const MapReader& top) {
   const MapReader m = top.sub("rotor", "rotor");
@@ -247,6 +417,207 @@ std::string read_scenario_text(const std::string& path) {
 
 RotorScenario read_rotor_scenario(const std::string& path) {
   return parse_rotor_scenario(read_scenario_text(path), path);
+}
+
+}  // namespace rubsim
+
+// ---- rub-state analysis of a run ----------------------------------------------------------------
+
+namespace rubsim {
+
+namespace {
+
+/// Owns one HDF5 identifier (closed with `closer`).
+struct H5Id {
+  hid_t id = H5I_INVALID_HID;
+  herr_t (*closer)(hid_t) = nullptr;
+  H5Id(hid_t i, herr_t (*c)(hid_t)) : id(i), closer(c) {}
+  ~H5Id() {
+    if (id >= 0 && closer) closer(id);
+  }
+  H5Id(const H5Id&) = delete;
+  H5Id& operator=(const H5Id&) = delete;
+};
+
+[[noreturn]] void h5_fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error("rub state output '" + path + "': " + what);
+}
+
+/// A variable-length UTF-8 string type.
+hid_t utf8_type() {
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+void string_attribute(const std::string& path, hid_t object, const std::string& name,
+                      const std::string& value) {
+  H5Id type(utf8_type(), H5Tclose);
+  H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Id attr(H5Acreate2(object, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
+            H5Aclose);
+  const char* p = value.c_str();
+  if (attr.id < 0 || H5Awrite(attr.id, type.id, &p) < 0) h5_fail(path, "attribute " + name);
+}
+
+void string_array_attribute(const std::string& path, hid_t object, const std::string& name,
+                            const std::vector<std::string>& values) {
+  H5Id type(utf8_type(), H5Tclose);
+  const hsize_t n = values.size();
+  H5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  H5Id attr(H5Acreate2(object, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
+            H5Aclose);
+  std::vector<const char*> p;
+  for (const std::string& v : values) p.push_back(v.c_str());
+  if (attr.id < 0 || H5Awrite(attr.id, type.id, p.data()) < 0)
+    h5_fail(path, "attribute " + name);
+}
+
+/// Creates `group` (intermediate groups must exist) with its Description and the dataset `data`
+/// of `rows` x labels.size() doubles (row-major), chunked, unlimited rows, as H2-H4.
+hid_t write_series(const std::string& path, hid_t file, const std::string& group,
+                   const std::string& description, const std::vector<std::string>& labels,
+                   const std::vector<double>& rows) {
+  H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  const hid_t g = H5Gcreate2(file, group.c_str(), H5P_DEFAULT, gcpl.id, H5P_DEFAULT);
+  if (g < 0) h5_fail(path, "cannot create group '" + group + "' (does it exist already?)");
+  string_attribute(path, g, "Description", description);
+  const hsize_t ncols = labels.size();
+  const hsize_t nrows = rows.size() / ncols;
+  const hsize_t dims[2] = {nrows, ncols}, maxdims[2] = {H5S_UNLIMITED, ncols};
+  H5Id space(H5Screate_simple(2, dims, maxdims), H5Sclose);
+  H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min<hsize_t>(nrows, 1024)), ncols};
+  H5Pset_chunk(dcpl.id, 2, chunk);
+  H5Id data(H5Dcreate2(g, "data", H5T_IEEE_F64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
+            H5Dclose);
+  if (data.id < 0) h5_fail(path, group + "/data: cannot create");
+  if (nrows > 0 &&
+      H5Dwrite(data.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()) < 0)
+    h5_fail(path, group + "/data: cannot write");
+  string_array_attribute(path, data.id, "Column Label", labels);
+  string_attribute(path, data.id, "Description", description);
+  return g;
+}
+
+}  // namespace
+
+void write_rub_state(const std::string& path, const rotor::RubHistory& history,
+                     const rotor::RubClassification& c) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(fapl.id, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.id), H5Fclose);
+  if (file.id < 0) h5_fail(path, "cannot open the file for writing");
+  if (H5Lexists(file.id, "observers", H5P_DEFAULT) <= 0) {
+    H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+    H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+    H5Id g(H5Gcreate2(file.id, "observers", H5P_DEFAULT, gcpl.id, H5P_DEFAULT), H5Gclose);
+    if (g.id < 0) h5_fail(path, "cannot create group 'observers'");
+    string_attribute(path, g.id, "Description", "derived quantities");
+  }
+  // (RS4) one row per complete revolution.
+  std::vector<double> rows;
+  for (const rotor::RevolutionStats& r : c.revolutions) {
+    const double row[] = {r.t_begin, r.t_end, static_cast<double>(r.state), r.contact_fraction,
+                          static_cast<double>(r.impacts), r.whirl_ratio, r.peak_force,
+                          r.mean_force, r.max_radius};
+    rows.insert(rows.end(), std::begin(row), std::end(row));
+  }
+  {
+    H5Id g(write_series(path, file.id, "observers/rub_state",
+                        "rub state per revolution (rotor/rub_state.h RS1-RS10): state codes in "
+                        "`State Names`",
+                        {"time", "t_end [s]", "state [-]", "contact fraction [-]", "impacts [-]",
+                         "whirl ratio [-]", "peak force la_N [N]", "mean force la_N [N]",
+                         "max orbit radius [m]"},
+                        rows),
+           H5Gclose);
+    std::vector<std::string> names;
+    for (int k = 0; k < rotor::kRubStateCount; ++k)
+      names.push_back(rotor::to_string(static_cast<rotor::RubState>(k)));
+    string_array_attribute(path, g.id, "State Names", names);
+    string_attribute(path, g.id, "clearance [m]", std::to_string(history.delta0));
+  }
+  // (RS1) the rotor centre's phase angle at every sample [T Fig. 2.22 b].
+  rows.clear();
+  for (std::size_t k = 0; k < history.t.size(); ++k) {
+    const double row[] = {history.t[k],
+                          history.x[k],
+                          history.y[k],
+                          c.phase.empty() ? 0.0 : c.phase[k],
+                          c.phase_unwrapped.empty() ? 0.0 : c.phase_unwrapped[k],
+                          c.gamma.empty() ? 0.0 : c.gamma[k],
+                          history.la_N.empty() ? 0.0 : history.la_N[k],
+                          history.contact.empty() ? 0.0 : static_cast<double>(history.contact[k])};
+    rows.insert(rows.end(), std::begin(row), std::end(row));
+  }
+  H5Id g(write_series(path, file.id, "observers/rotor_phase",
+                      "rotor centre relative to the ring centre and its phase angle psi "
+                      "[T Fig. 2.22 b], spin angle gamma, rub contact force",
+                      {"time", "x [m]", "y [m]", "psi [rad]", "psi unwrapped [rad]",
+                       "gamma [rad]", "la_N (contact force) [N]", "contact [-]"},
+                      rows),
+         H5Gclose);
+}
+
+std::string format_run_rub_summary(const rotor::RubClassification& c, double delta0) {
+  std::ostringstream s;
+  std::size_t first = 0;
+  while (first < c.revolutions.size() && c.revolutions[first].state == rotor::RubState::kNoContact)
+    ++first;
+  if (c.revolutions.empty()) return "rub state:             no complete revolution\n";
+  if (first == c.revolutions.size())
+    return "rub state:             no contact in " + std::to_string(c.revolutions.size()) +
+           " revolutions\n";
+  const std::vector<rotor::RevolutionStats> from(c.revolutions.begin() +
+                                                     static_cast<std::ptrdiff_t>(first),
+                                                 c.revolutions.end());
+  const rotor::RubSummary sum = rotor::summarize(from);
+  const rotor::RevolutionStats& last = c.revolutions.back();
+  s << "rub state:             from the first contact (t = " << from.front().t_begin << " s, "
+    << sum.revolutions << " revolutions): dominant " << rotor::to_string(sum.dominant)
+    << ", final " << rotor::to_string(sum.final_state) << "\n"
+    << "  revolutions per state: ";
+  for (int k = 0; k < rotor::kRubStateCount; ++k)
+    s << (k ? ", " : "") << rotor::to_string(static_cast<rotor::RubState>(k)) << " "
+      << sum.histogram[static_cast<std::size_t>(k)];
+  s << "\n  last revolution:       contact fraction " << last.contact_fraction << ", impacts "
+    << last.impacts << ", whirl/spin ratio " << last.whirl_ratio << " ("
+    << rotor::to_string(last.whirl) << "), peak force " << last.peak_force << " N, mean force "
+    << last.mean_force << " N, max orbit radius " << last.max_radius / delta0 << " clearances\n"
+    << "  since first contact:   peak force " << sum.peak_force << " N, mean force "
+    << sum.mean_force << " N, impacts " << sum.impacts << ", whirl/spin ratio "
+    << sum.min_whirl_ratio << " .. " << sum.max_whirl_ratio << "\n";
+  return s.str();
+}
+
+RunRubAnalysis::RunRubAnalysis(const Model& model)
+    : history_(std::make_shared<rotor::RubHistory>()) {
+  active_ = rotor::find_rub_recipe(model, recipe_);
+}
+
+std::function<void(const Model&, const Data&)> RunRubAnalysis::observer(
+    std::function<void(const Model&, const Data&)> next) {
+  auto record = rotor::rub_recorder(recipe_, *history_);
+  auto keep = history_;  // the recorder refers to *history_
+  return [record, keep, next](const Model& m, const Data& d) {
+    record(m, d);
+    if (next) next(m, d);
+  };
+}
+
+std::string RunRubAnalysis::finish(const std::string& h5_path) {
+  if (!active_ || history_->t.size() < 2) return "";
+  try {
+    classification_ = rotor::classify_rub(*history_);
+  } catch (const std::invalid_argument& e) {
+    return std::string("rub state:             not classified: ") + e.what() + "\n";
+  }
+  if (!h5_path.empty()) write_rub_state(h5_path, *history_, classification_);
+  return format_run_rub_summary(classification_, history_->delta0);
 }
 
 }  // namespace rubsim

@@ -7,15 +7,81 @@
 // "<name>/node<i>"); `rubsim modal` (app/modal_command.h) analyses it without a time simulation.
 // Errors follow the reader's one-line convention "<file>:<line>:<col>: rotor...: <key> [unit]:
 // <what>"; rotor::build_rotor's checks are placed at the section, disk or bearing they name.
+//
+// The `rub_scenario` section (docs/scenario-format.md, "rub_scenario"): one of the test rigs with
+// its auxiliary-bearing ring, rub contact and excitations (rotor/rub_scenarios.h RubScenarioSpec),
+// optionally starting from a preset (`case: rig12_500rpm_uncontrolled`, ...); app/scenario.cpp
+// adds it with rotor::add_rub_scenario in place of a `rotor` section.
+//
+// RunRubAnalysis: the rub-state classification of a `rubsim run` (rotor/rub_state.h), from an
+// observer on the output rows of any model with a rotor-ring (circle-in-circle) contact
+// (rotor::find_rub_recipe), written after the run into the run's HDF5 file (docs/hdf5-layout.md,
+// "Rub state": observers/rub_state per revolution, observers/rotor_phase per row) and printed.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "app/scenario.h"
+#include "engine/data.h"
 #include "engine/time_function.h"
+#include "rotor/rub_scenarios.h"
+#include "rotor/rub_state.h"
 #include "rotor/shaft.h"
 
 namespace rubsim {
+
+namespace scenario_yaml {
+class MapReader;
+/// The map `rub_scenario` of the scenario's top-level map; the rig options' engine Options are
+/// left at their defaults (the caller puts the file's `options` in). Throws ScenarioError.
+rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top);
+}  // namespace scenario_yaml
+
+/// The rub-state analysis of one run. Usage (app/main.cpp `rubsim run`):
+///   RunRubAnalysis rub(model);                    // inactive without a rotor-ring contact
+///   if (rub.active()) run.observer = rub.observer(run.observer);
+///   simulate(model, data, run);
+///   std::cout << rub.finish(output_path);         // "" when inactive
+class RunRubAnalysis {
+ public:
+  /// Finds the rub contact (rotor::find_rub_recipe); inactive if there is none.
+  explicit RunRubAnalysis(const Model& model);
+  bool active() const { return active_; }
+  const rotor::RubRecipe& recipe() const { return recipe_; }
+  /// An observer that records one sample per output row, then calls `next` (if any).
+  std::function<void(const Model&, const Data&)> observer(
+      std::function<void(const Model&, const Data&)> next = {});
+  /// After the run: classifies the recorded history (rotor::classify_rub, every complete
+  /// revolution); writes observers/rub_state and observers/rotor_phase into the closed output
+  /// file `h5_path` (none if empty); returns the lines for the run summary ("" when inactive or
+  /// with fewer than two samples). Throws std::runtime_error naming the file for HDF5 trouble.
+  std::string finish(const std::string& h5_path);
+  /// The classification of the last finish() (empty before).
+  const rotor::RubClassification& classification() const { return classification_; }
+  const rotor::RubHistory& history() const { return *history_; }
+
+ private:
+  bool active_ = false;
+  rotor::RubRecipe recipe_;
+  std::shared_ptr<rotor::RubHistory> history_;
+  rotor::RubClassification classification_;
+};
+
+/// Writes the rub state of a classified history into an existing, closed HDF5 file (the output of
+/// a run): observers/rub_state (one row per revolution: t_start [s], t_end [s], state [-] (codes
+/// in the group's string table `State Names`), contact fraction [-], impacts [-], whirl ratio
+/// [-], peak force [N], mean force [N], max orbit radius [m]) and observers/rotor_phase (one row
+/// per sample: time, x [m], y [m], psi [rad], psi unwrapped [rad], gamma [rad], la_N [N]), in the
+/// h5plotserie layout (docs/hdf5-layout.md). Throws std::runtime_error naming the file and group.
+void write_rub_state(const std::string& h5_path, const rotor::RubHistory& history,
+                     const rotor::RubClassification& classification);
+
+/// The summary lines of a classification: from the first revolution with contact on (the
+/// dominant and final state, the figures they rest on), or "no contact" for a run without.
+std::string format_run_rub_summary(const rotor::RubClassification& classification,
+                                   double delta0);
 
 /// A rotor read from a scenario, built.
 struct RotorScenario {

@@ -18,6 +18,7 @@
 #include "app/scenario_yaml.h"
 #include "engine/model_builder.h"
 #include "rotor/rotor_element.h"
+#include "rotor/rub_scenarios.h"
 
 namespace rubsim {
 
@@ -53,7 +54,12 @@ class ScenarioReader {
     for_each(top, "bodies", [&](const MapReader& m) { read_body(m); });
     add_frame_name(kGround, YAML::Mark::null_mark());
     builder_.add_frame(kGround, -1, Vec3::Zero());
+    if (top.has("rotor") && top.has("rub_scenario"))
+      top.fail("rub_scenario", "",
+               "a scenario has either a `rotor` or a `rub_scenario` (which brings its rig's "
+               "rotor), not both");
     if (top.has("rotor")) read_rotor(top);
+    if (top.has("rub_scenario")) read_rub_scenario(top);
     for_each(top, "frames", [&](const MapReader& m) { read_frame(m); });
     for_each(top, "springs", [&](const MapReader& m) { read_spring(m); });
     for_each(top, "loads", [&](const MapReader& m) { read_load(m); });
@@ -372,6 +378,33 @@ class ScenarioReader {
     for (int i = 0; i < r.rotor.n_nodes; ++i)
       add_frame_name(r.name + "/node" + std::to_string(i), mark);
     places_.push_back({"'" + r.name + "'", mark});
+  }
+
+  /// The `rub_scenario` section (app/rotor_scenario.h): a test rig with its ring, rub contact and
+  /// excitations (rotor::add_rub_scenario), with the file's engine options.
+  void read_rub_scenario(const MapReader& top) {
+    rotor::RubScenarioSpec spec = read_rub_scenario_section(top);
+    spec.options.options = builder_.options();
+    const YAML::Mark mark = top.required("rub_scenario").Mark();
+    for (const char* name : {"rotor", "ring"})
+      if (body_names_.count(name))
+        source_.fail(mark, std::string("rub_scenario: a body named '") + name +
+                               "' exists already (the rig brings bodies 'rotor' and 'ring')");
+    rotor::RubScenario sc;
+    try {
+      sc = rotor::add_rub_scenario(builder_, spec);
+    } catch (const std::invalid_argument& e) {
+      source_.fail(mark, std::string("rub_scenario: ") + e.what());
+    }
+    body_names_.insert("rotor");
+    for (int i = 0; i < sc.rig.rotor.n_nodes; ++i)
+      if (sc.rig.handle.node_frame[static_cast<size_t>(i)] >= 0)
+        add_frame_name("rotor/node" + std::to_string(i), mark);
+    if (sc.rig.ring_body >= 0) body_names_.insert("ring");
+    for (const char* f : {"ring", "ring/plane", "ring/edge-", "ring/edge+"})
+      if (builder_.find_frame(f) >= 0) add_frame_name(f, mark);
+    places_.push_back({"'rotor'", mark});
+    places_.push_back({"rub", mark});
   }
 
   TimeFunction read_shape(const MapReader& load) { return read_time_function(load, "shape"); }

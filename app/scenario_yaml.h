@@ -289,8 +289,8 @@ namespace scenario_yaml {
 RotorScenario read_rotor_section(const MapReader& top);
 /// Top-level sections of a scenario, for MapReader::allow.
 inline const Strings& scenario_sections() {
-  static const Strings sections{"options", "bodies", "frames", "springs",
-                                "loads",   "joints", "contacts", "rotor"};
+  static const Strings sections{"options", "bodies",   "frames", "springs",     "loads",
+                                "joints",  "contacts", "rotor",  "rub_scenario"};
   return sections;
 }
 /// Parses the scenario text; syntax errors and an empty file fail with the place. `needs` names

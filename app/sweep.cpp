@@ -698,7 +698,11 @@ CaseResult run_case(const SweepSpec& spec, const SweepCase& c) {
     Data data = make_data(*model);
     RunOptions run;
     run.output_path = part;
+    // The same output as `rubsim run`: the rub state of rotor-ring models (observers/rub_state).
+    RunRubAnalysis rub(*model);
+    if (rub.active()) run.observer = rub.observer();
     const RunSummary s = simulate(*model, data, run);
+    rub.finish(part);
     r.steps = s.steps;
     r.nonconverged_steps = s.nonconverged_steps;
     r.max_penetration = s.max_penetration;

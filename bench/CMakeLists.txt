@@ -11,6 +11,10 @@ target_link_libraries(bench_step PRIVATE benchmark::benchmark rubsim_engine rubs
 add_executable(bench_rotor bench_rotor.cpp)
 target_link_libraries(bench_rotor PRIVATE benchmark::benchmark rubsim_rotor_element rubsim_flags)
 
+# Whole-run timings of the 12 mm rig scenarios, uncontrolled and controlled (issue 7 target 1).
+add_executable(bench_rig bench_rig.cpp)
+target_link_libraries(bench_rig PRIVATE rubsim_rotor_element rubsim_flags)
+
 # Peer comparison with Siconos (issue 6 cross-check, issue 7 target 2): only when Siconos is found.
 include(${PROJECT_SOURCE_DIR}/bench/siconos/siconos.cmake)
 if(TARGET rubsim_siconos_peer)

@@ -18,6 +18,7 @@ add_library(rubsim_rotor_element
   rig_models.cpp
   rub_scenarios.cpp
   drive.cpp
+  controlled_scenarios.cpp
 )
 target_link_libraries(rubsim_rotor_element PUBLIC rubsim_rotor rubsim_engine rubsim_contacts
                       rubsim_elements rubsim_controller PRIVATE rubsim_flags)

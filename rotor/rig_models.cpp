@@ -1,5 +1,6 @@
 #include "rotor/rig_models.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,40 @@ TimeFunction step_at(double t0) {
   return f;
 }
 
+/// Splits the shaft sections of `def` at z_cut [m] (no-op at an existing boundary) and renumbers
+/// the disks' and bearings' nodes by their positions.
+void split_sections(RotorDefinition& def, double z_cut) {
+  const std::vector<double> z_old = node_positions(def.sections);
+  std::vector<double> z_disk, z_bearing;
+  for (const Disk& d : def.disks) z_disk.push_back(z_old[static_cast<size_t>(d.node)]);
+  for (const Bearing& b : def.bearings) z_bearing.push_back(z_old[static_cast<size_t>(b.node)]);
+  std::vector<ShaftSection> out;
+  double z0 = 0.0;
+  for (const ShaftSection& sec : def.sections) {
+    const double z1 = z0 + sec.length;
+    if (z_cut > z0 + 1e-9 && z_cut < z1 - 1e-9) {
+      ShaftSection a = sec, b = sec;
+      a.length = z_cut - z0;
+      b.length = z1 - z_cut;
+      if (sec.n_elements > 0) {  // keep the element size
+        a.n_elements =
+            std::max(1, static_cast<int>(std::lround(sec.n_elements * a.length / sec.length)));
+        b.n_elements = std::max(1, sec.n_elements - a.n_elements);
+      }
+      out.push_back(a);
+      out.push_back(b);
+    } else {
+      out.push_back(sec);
+    }
+    z0 = z1;
+  }
+  def.sections = out;
+  const std::vector<double> z_new = node_positions(def.sections);
+  for (size_t i = 0; i < def.disks.size(); ++i) def.disks[i].node = node_at(z_new, z_disk[i], 1e-9);
+  for (size_t i = 0; i < def.bearings.size(); ++i)
+    def.bearings[i].node = node_at(z_new, z_bearing[i], 1e-9);
+}
+
 }  // namespace
 
 TimeFunction constant_speed(double Omega) {
@@ -50,6 +85,27 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
   // Rotor: the rig definition plus the drive coupling at the drive-end bearing [T 2.68, 2.69]
   // (motor side held at the prescribed spin: a torsion spring-damper to the reference).
   RotorDefinition def = rig_definition(rig);
+  {
+    const RigDisk& d = rig.auxiliary_bearing_disk;
+    const double area = 0.25 * 3.14159265358979323846 *
+                        (d.outer_diameter * d.outer_diameter - d.bore * d.bore);
+    r.disk_width = d.m / (rig.rho * area);
+  }
+  const double z_disk = rig.auxiliary_bearing_disk.z;
+  if (o.edge_planes) {
+    // [T 5.4] edge planes: FE nodes at z_d -+ w/2, the hub between them rigid.
+    split_sections(def, z_disk - 0.5 * r.disk_width);
+    split_sections(def, z_disk + 0.5 * r.disk_width);
+    double z0 = 0.0;
+    for (ShaftSection& sec : def.sections) {
+      const double zm = z0 + 0.5 * sec.length;
+      if (std::abs(zm - z_disk) < 0.5 * r.disk_width) {
+        sec.E *= kHubStiffening;
+        sec.G *= kHubStiffening;
+      }
+      z0 += sec.length;
+    }
+  }
   const std::vector<double> z = node_positions(def.sections);
   const int drive_node = node_at(z, rig.z_bearing_drive, 1e-6);
   for (Bearing& bearing : def.bearings)
@@ -74,7 +130,9 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
   // The auxiliary bearing: a fixed ring around the auxiliary-bearing disk.
   r.disk_radius = 0.5 * rig.auxiliary_bearing_disk.outer_diameter;
   r.ring_radius = r.disk_radius + o.clearance;
-  if (o.ring && o.ring_support == RingSupport::kMounted) {
+  const bool mounted =
+      o.ring_support == RingSupport::kMounted || o.ring_support == RingSupport::kMountedSprings;
+  if (o.ring && mounted) {
     require(o.ring_mass > 0.0 && std::isfinite(o.ring_mass), "ring mass must be > 0 kg",
             o.ring_mass, "kg");
     require(o.ring_inertia > 0.0 && std::isfinite(o.ring_inertia), "ring inertia must be > 0 kg m^2",
@@ -85,6 +143,28 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
             o.ring_d, "N s/m");
     require(o.ring_mount_arm > 0.0 && std::isfinite(o.ring_mount_arm),
             "ring mount arm must be > 0 m", o.ring_mount_arm, "m");
+    const double zr = rig.auxiliary_bearing_disk.z;
+    const double a = o.ring_mount_arm;
+    if (o.ring_support == RingSupport::kMounted) {
+      // (RM1) the ring and its mount as one linear body: implicit in the theta scheme.
+      const double k_theta = 2.0 * o.ring_k * a * a, d_theta = 2.0 * o.ring_d * a * a;
+      auto diagonal = [](double a_x, double a_y, double a_theta) {
+        Eigen::SparseMatrix<double> A(3, 3);
+        A.insert(0, 0) = a_x;
+        A.insert(1, 1) = a_y;
+        A.insert(2, 2) = a_theta;
+        A.makeCompressed();
+        return A;
+      };
+      r.ring_body = b.add_linear_body(
+          "ring", diagonal(o.ring_mass, o.ring_mass, o.ring_inertia),
+          diagonal(o.ring_d, o.ring_d, d_theta), diagonal(o.ring_k, o.ring_k, k_theta),
+          Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3));
+      r.ring_frame = b.add_node_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, zr),
+                                      {0, 1, -1}, {-1, -1, 2});
+    }
+  }
+  if (o.ring && o.ring_support == RingSupport::kMountedSprings) {
     const double zr = rig.auxiliary_bearing_disk.z;
     const double a = o.ring_mount_arm;
     const double L = 1.0;  // unstretched spring length [m]: (a small) linear x / y springs
@@ -106,12 +186,47 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
       const int on_ground = b.add_frame(std::string(m.name) + "/ground", -1, m.on_ground);
       add_spring_damper(b, m.name, on_ground, on_ring, 0.5 * o.ring_k, 0.5 * o.ring_d, L);
     }
-  } else if (o.ring) {
+  } else if (o.ring && !mounted) {
     r.ring_frame = b.add_frame("ring", -1, Eigen::Vector3d(0.0, 0.0, rig.auxiliary_bearing_disk.z));
   }
   if (o.ring) {
-    r.contact = add_ring_contact(b, "rub", node_frame(r.handle, r.nodes.auxiliary_bearing_disk),
-                                 r.ring_frame, r.disk_radius, r.ring_radius, o.friction, o.mu, o.e);
+    // The rub contact(s): mid-plane, and with edge_planes the two edge planes [T 5.4].
+    struct Plane {
+      std::string name;
+      int disk_frame, ring_frame;
+    };
+    std::vector<Plane> planes{
+        {"rub", node_frame(r.handle, r.nodes.auxiliary_bearing_disk), r.ring_frame}};
+    if (o.edge_planes) {
+      const char* side[2] = {"-", "+"};
+      for (int k = 0; k < 2; ++k) {
+        const double ze = z_disk + (k == 0 ? -0.5 : 0.5) * r.disk_width;
+        r.edge_nodes[k] = node_at(r.rotor.z, ze, 1e-9);
+        const std::string ring_name = std::string("ring/edge") + side[k];
+        int ring_frame = -1;
+        if (r.ring_body < 0)
+          ring_frame = b.add_frame(ring_name, -1, Eigen::Vector3d(0.0, 0.0, ze));
+        else if (o.ring_support == RingSupport::kMounted)
+          ring_frame = b.add_node_frame(ring_name, r.ring_body, Eigen::Vector3d(0.0, 0.0, ze),
+                                        {0, 1, -1}, {-1, -1, 2});
+        else
+          ring_frame = b.add_frame(ring_name, r.ring_body, Eigen::Vector3d(0.0, 0.0, ze));
+        planes.push_back({std::string("rub/edge") + side[k],
+                          node_frame(r.handle, r.edge_nodes[k]), ring_frame});
+      }
+    }
+    for (const Plane& p : planes) {
+      if (o.contact_law == RubContactLaw::kSetValued) {
+        r.contacts.push_back(add_ring_contact(b, p.name, p.disk_frame, p.ring_frame, r.disk_radius,
+                                              r.ring_radius, o.friction, o.mu, o.e));
+      } else {
+        r.hunt_crossley.push_back(add_hunt_crossley_contact(
+            b, p.name, ContactKind::kCircleInCircle, p.disk_frame, p.ring_frame,
+            Eigen::Vector2d(r.disk_radius, r.ring_radius), Eigen::Vector3d::UnitY(), o.c_c,
+            o.alpha, o.mu, o.v_eps));
+      }
+    }
+    if (!r.contacts.empty()) r.contact = r.contacts.front();
   }
   // The magnetic-bearing exciter (U3) and a sudden unbalance (U1, U2) at the big disk.
   if (o.load > 0.0)

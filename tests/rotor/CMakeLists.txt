@@ -13,6 +13,12 @@ rubsim_add_test(test_rotor_element
 rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_sim.cpp
                 LIBS rubsim_rotor rubsim_contacts rubsim_elements)
 # Uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), short CI variants.
-rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp LIBS rubsim_rotor_element)
+rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp test_rub_edges.cpp
+                LIBS rubsim_rotor_element)
+# The rub scenarios as scenario files (`rub_scenario`, app/rotor_scenario.h) and the rub state of a
+# run in HDF5 (RunRubAnalysis).
+rubsim_add_test(test_rotor_rub_yaml SOURCES test_rub_yaml.cpp LIBS rubsim_app_lib)
 # The drive: motor inertia, torsional coupling, speed PID [T 2.68, 2.69].
 rubsim_add_test(test_rotor_drive SOURCES test_drive.cpp LIBS rubsim_rotor_element)
+# Controlled rub scenarios on the active auxiliary bearing (rotor/controlled_scenarios.h).
+rubsim_add_test(test_rotor_controlled SOURCES test_controlled_scenarios.cpp LIBS rubsim_rotor_element)

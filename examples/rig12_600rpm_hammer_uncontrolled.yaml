@@ -1,0 +1,25 @@
+# [T 4.2.5, Figs. 4.15, 4.16]: the "12 mm shaft" rig at 600 rpm, auxiliary bearing without control
+# (fixed mechanically), no lubrication. At t = 1.0 s a hammer hits the big disk. [T]: "Shortly after
+# the impact ... the destructive backward whirling with a very high contact force occurs. The
+# contact force is very high - up to 3200 N. The deflection of the rotor goes up to 0.5 mm."
+#
+# rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"): backward whirl from the first
+# revolution after the impact, about -18.9 x the spin (190 Hz), peak contact force about 4.0 kN,
+# deflection 0.53 mm. The hammer is a 2 ms rectangular pulse of 500 N along x (1 N s, a light
+# hand-hammer tap; [T] gives no figure).
+#
+# The same model as the C++ preset rotor::rub_scenario_spec(kRig12HammerImpact600rpm).
+options:
+  dt: 1.0e-4
+  t_end: 1.6
+  output_interval: 2.0e-4
+
+rub_scenario:
+  rig: 12mm
+  speed: {unit: rpm, kind: constant, a: 600}
+  ring: {support: mounted, clearance: 0.3e-3, mass: 1.0, inertia: 2.3e-3, k: 1.6e7, d: 5600,
+         arm: 0.04}
+  contact: {law: set-valued, friction: planar, mu: 0.5, e: 0.0, edge_planes: false}
+  drive: {k: 5000, d: 2}
+  excitations:
+    - {name: hammer, kind: pulse, at: big-disk, t0: 1.0, force: [500, 0], T: 2.0e-3}

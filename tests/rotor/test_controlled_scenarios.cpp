@@ -1,0 +1,103 @@
+// The controlled rub scenarios (rotor/controlled_scenarios.h), short CI variants: the thesis'
+// load cases on the 12 mm rig with the ring on the active auxiliary bearing and the cascade at
+// 5 kHz, against their uncontrolled twins on the stiff mount (rotor/rub_scenarios.h)
+// [T 4.2.2]. (The hammer case [T 4.2.5] does not yet avoid backward whirl under control: see
+// rotor/README.md, "Controlled rub scenarios".)
+//
+// Forces are compared as the rig measures them: the contact impulse over each 5 kHz sample
+// period divided by the period [T 3.4] (la = La / dt of a single step of an impact depends on
+// dt; the impulse over a fixed window converges with the step).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/data.h"
+#include "engine/simulate.h"
+#include "rotor/controlled_scenarios.h"
+#include "rotor/rub_state.h"
+
+using namespace rubsim;
+using namespace rubsim::rotor;
+
+namespace {
+
+constexpr double kWindow = 2e-4;  // the rig's sample period [T 3.4] [s]
+
+struct Outcome {
+  RubSummary summary;
+  double peak_force = 0.0;      ///< after t_load, impulse per 5 kHz window / window [N]
+  double mean_force = 0.0;      ///< after t_load [N]
+  double max_deflection = 0.0;  ///< |rotor centre| (ground) after t_load [m]
+  double max_current = 0.0;     ///< [A]
+  double final_ring = 0.0;      ///< |ring centre| at the end [m]
+  int final_phase = -1;         ///< cascade phase at the end (0 inactive)
+};
+
+Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_frame) {
+  Data data = make_data(model);
+  RubHistory history;
+  RubRecipe recipe = sc.recipe;
+  auto record = rub_recorder(recipe, history);
+  Outcome out;
+  const int every = static_cast<int>(std::lround(kWindow / model.options.dt));
+  long step = 0;
+  double impulse = 0.0, total = 0.0;
+  RunOptions ro;  // output (and the observer) every step: see the options below
+  ro.observer = [&](const Model& m, const Data& d) {
+    if (step++ % every == 0) record(m, d);
+    if (d.t <= sc.t_load) return;
+    for (int c : recipe.contacts) impulse += d.La(m.contact_row[static_cast<size_t>(c)]);
+    if (step % every == 0) {
+      out.peak_force = std::max(out.peak_force, impulse / kWindow);
+      total += impulse;
+      impulse = 0.0;
+    }
+    out.max_deflection = std::max(out.max_deflection, d.frames[static_cast<size_t>(recipe.disk_frame)].r.head<2>().norm());
+    for (Eigen::Index i = 0; i < d.signals.size(); ++i) out.max_current = std::max(out.max_current, std::abs(d.signals(i)));
+  };
+  simulate(model, data, ro);
+  out.mean_force = total / (data.t - sc.t_load);
+  out.summary = classify_rub(history_from(history, sc.t_load)).summary;
+  if (ring_frame >= 0) out.final_ring = data.frames[static_cast<size_t>(ring_frame)].r.head<2>().norm();
+  if (controller >= 0) {
+    double v[64];
+    model.controllers[static_cast<size_t>(controller)].controller->output(
+        *data.controllers[static_cast<size_t>(controller)].state, v);
+    out.final_phase = static_cast<int>(v[0]);
+  }
+  return out;
+}
+
+RubScenarioOptions short_run(double t_end) {
+  RubScenarioOptions so;
+  so.t_load = 0.1;
+  so.t_end = t_end;
+  so.dt = 2e-5;
+  so.output_interval = so.dt;  // the observer sees every step
+  return so;
+}
+
+void report(const char* name, const Outcome& u, const Outcome& k) {
+  std::printf("%s: uncontrolled %s, peak %.0f N, mean %.0f N, deflection %.3f mm | controlled %s, peak %.0f N, "
+              "mean %.1f N, deflection %.3f mm, max current %.2f A, final phase %d, ring %.3f mm\n",
+              name, to_string(u.summary.dominant), u.peak_force, u.mean_force, u.max_deflection * 1e3,
+              to_string(k.summary.dominant), k.peak_force, k.mean_force, k.max_deflection * 1e3, k.max_current,
+              k.final_phase, k.final_ring * 1e3);
+}
+
+}  // namespace
+
+TEST_CASE("controlled 12 mm rig, 500 rpm, arising load: backward whirl avoided, contact force cut by 90 %",
+          "[rotor][controlled][T 4.2.2]") {
+  const RubScenarioOptions so = short_run(0.4);
+  const RubScenario free = make_rub_scenario(RubScenarioKind::kRig12SynchronousLoad500rpm, so);
+  const Outcome u = run(free, free.rig.model, -1, -1);
+  const ControlledRubScenario c = make_controlled_rub_scenario(RubScenarioKind::kRig12SynchronousLoad500rpm, so);
+  const Outcome k = run(c.scenario, c.scenario.rig.model, c.controller, c.bearing.ring_frame);
+  report("[T 4.2.2] 500 rpm load", u, k);
+  CHECK(u.summary.dominant == RubState::kBackwardWhirl);  // the twin, as [T 4.2.2]
+  CHECK(k.summary.dominant != RubState::kBackwardWhirl);
+  CHECK(k.mean_force < 0.1 * u.mean_force);
+  CHECK(k.peak_force < 0.2 * u.peak_force);
+  CHECK(k.max_current <= 5.0 + 1e-12);  // current limit
+}

@@ -1,0 +1,210 @@
+// The uncontrolled rub scenarios as scenario files (examples/rig*_uncontrolled.yaml, the
+// `rub_scenario` section of app/rotor_scenario.h) and the rub state of a run written to HDF5
+// (app/rotor_scenario.h RunRubAnalysis, docs/hdf5-layout.md "Rub state"):
+//   - each example file builds the model of its C++ preset: the same states, step for step
+//     (method equivalence: two routes to one model);
+//   - strict errors with file:line:col, as the rest of the reader;
+//   - observers/rub_state and observers/rotor_phase of a short hammer run read back equal the
+//     in-memory classification, the state codes say backward whirl, and the unwrapped phase angle
+//     falls by |r_w| turns per revolution [T Fig. 2.22 b].
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/rotor_scenario.h"
+#include "app/scenario.h"
+#include "engine/data.h"
+#include "engine/h5_series.h"
+#include "engine/simulate.h"
+#include "engine/step.h"
+#include "rotor/rub_scenarios.h"
+
+using namespace rubsim;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+const std::string kExamples = std::string(RUBSIM_SOURCE_DIR) + "/examples/";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/// Text of an example with every "t0: 1.0" of an excitation moved to t0.
+std::string with_t0(std::string text, const std::string& t0) {
+  for (std::size_t at = text.find("t0: 1.0"); at != std::string::npos;
+       at = text.find("t0: 1.0", at + 1))
+    text.replace(at, 7, "t0: " + t0);
+  return text;
+}
+
+std::string output_file(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(RUBSIM_BINARY_DIR) / "rub_yaml_test_output";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path p = dir / name;
+  std::filesystem::remove(p);
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("rub yaml: every example file is its C++ preset, step for step", "[rotor][rub][yaml]") {
+  for (rotor::RubScenarioKind kind : rotor::rub_scenario_kinds()) {
+    const std::string name = rotor::to_string(kind);
+    INFO(name);
+    const std::string path = kExamples + name + ".yaml";
+    REQUIRE(std::filesystem::exists(path));
+    // Excitation moved to 0.02 s (the 40 mm case's ramp starts at 0 anyway), 800 steps.
+    ScenarioOverrides over;
+    over.t_end = 0.08;
+    const Model yaml = parse_scenario(with_t0(slurp(path), "0.02"), path, over);
+    rotor::RubScenarioOptions so;
+    so.t_load = 0.02;
+    so.t_end = 0.08;
+    const rotor::RubScenario preset = rotor::make_rub_scenario(kind, so);
+    const Model& cpp = preset.rig.model;
+    REQUIRE(yaml.nq == cpp.nq);
+    REQUIRE(yaml.bodies.size() == cpp.bodies.size());
+    REQUIRE(yaml.contacts.size() == cpp.contacts.size());
+    CHECK(yaml.options.dt == cpp.options.dt);
+    CHECK(yaml.options.output_interval == cpp.options.output_interval);
+    Data a = make_data(yaml), b = make_data(cpp);
+    bool touched = false;
+    while (a.t < 0.08 - 1e-12) {
+      step(yaml, a);
+      step(cpp, b);
+      touched = touched || b.active[static_cast<size_t>(preset.rig.contact)];
+    }
+    CHECK((a.q - b.q).lpNorm<Eigen::Infinity>() == 0.0);
+    CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
+    if (kind != rotor::RubScenarioKind::kRig40SynchronousLoad2233rpm) CHECK(touched);
+  }
+}
+
+TEST_CASE("rub yaml: a preset with overrides, and the analysis finds the rub contact",
+          "[rotor][rub][yaml]") {
+  const std::string text = R"(options: {dt: 1.0e-4, t_end: 0.01}
+rub_scenario:
+  case: rig12_600rpm_hammer_uncontrolled
+  t_load: 0.005
+  ring: {support: fixed}
+  contact: {mu: 0.3, edge_planes: true}
+)";
+  const Model m = parse_scenario(text, "preset.yaml");
+  CHECK(m.find_body("ring") < 0);  // fixed ring: a ground frame
+  REQUIRE(m.contacts.size() == 3);  // mid-plane and the two edge planes
+  CHECK(m.contacts[0].mu == 0.3);
+  CHECK(m.find_frame("ring/edge-") >= 0);
+  CHECK(m.loads.size() == 1);
+  CHECK(m.loads[0].shape.t0 == 0.005);
+  const RunRubAnalysis rub(m);
+  REQUIRE(rub.active());
+  CHECK(rub.recipe().contacts.size() == 3);
+  CHECK(rub.recipe().delta0 == Approx(0.3e-3));
+  CHECK(rub.recipe().disk_frame == m.contacts[0].frame1);
+}
+
+TEST_CASE("rub yaml: bad input gives one line with the place and the quantity",
+          "[rotor][rub][yaml][errors]") {
+  const std::string good = R"(options: {dt: 1.0e-4, t_end: 0.01}
+rub_scenario:
+  rig: 12mm
+  speed: {unit: rpm, kind: constant, a: 500}
+  ring: {support: mounted, k: 1.6e7}
+  contact: {law: set-valued, mu: 0.5}
+  excitations:
+    - {name: exciter, kind: synchronous-load, at: magnetic-bearing-disk, t0: 1.0, force: 50}
+)";
+  REQUIRE_NOTHROW(parse_scenario(good, "bad.yaml"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "k: 1.6e7", "kk: 1.6e7"), "bad.yaml"),
+                    StartsWith("bad.yaml:5:28: rub_scenario: ring: unknown key 'kk'") &&
+                        Contains("did you mean 'k'?"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "k: 1.6e7", "k: -1"), "bad.yaml"),
+                    StartsWith("bad.yaml:5:31: rub_scenario: ring: k [N/m]: must be > 0 N/m"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, ", force: 50", ""), "bad.yaml"),
+                    StartsWith("bad.yaml:8:7: rub_scenario: excitations[0] 'exciter': missing "
+                               "required key 'force [N]'"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(good, "at: magnetic-bearing-disk", "at: big-disc"), "bad.yaml"),
+      StartsWith("bad.yaml:8:51: rub_scenario: excitations[0] 'exciter': at: expected one of "
+                 "magnetic-bearing-disk, auxiliary-bearing-disk, big-disk, got 'big-disc'") &&
+          Contains("did you mean 'big-disk'?"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "mu: 0.5", "mu: 0.5, e: 0.1, c_c: 1e9"),
+                                   "bad.yaml"),
+                    StartsWith("bad.yaml:6:47: rub_scenario: contact: unknown key 'c_c' for a "
+                               "set-valued rub contact"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "rig: 12mm", "case: rig12_500rpm"), "bad.yaml"),
+                    StartsWith("bad.yaml:3:9: rub_scenario: case: expected one of "
+                               "rig12_500rpm_uncontrolled"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(good, "rub_scenario:", "rotor: {rig: 12mm}\nrub_scenario:"),
+                     "bad.yaml"),
+      Contains("either a `rotor` or a `rub_scenario`"));
+}
+
+TEST_CASE("rub yaml: the rub state of a hammer run in HDF5 is the classification, backward "
+          "whirl [T 4.2.5]", "[rotor][rub][yaml][hdf5]") {
+  const std::string path = kExamples + "rig12_600rpm_hammer_uncontrolled.yaml";
+  ScenarioOverrides over;
+  over.t_end = 0.45;  // 4 revolutions after the hammer at 0.05 s
+  const Model model = parse_scenario(with_t0(slurp(path), "0.05"), path, over);
+  const std::string h5 = output_file("hammer.h5");
+  RunRubAnalysis rub(model);
+  REQUIRE(rub.active());
+  Data data = make_data(model);
+  RunOptions run;
+  run.output_path = h5;
+  run.observer = rub.observer();
+  simulate(model, data, run);
+  const std::string summary = rub.finish(h5);
+  CHECK_THAT(summary, Contains("final backward whirl"));
+  const rotor::RubClassification& c = rub.classification();
+  REQUIRE(c.revolutions.size() == 4);
+
+  const Eigen::MatrixXd states = read_series(h5, "observers/rub_state");
+  const std::vector<std::string> labels = read_column_labels(h5, "observers/rub_state");
+  REQUIRE(labels.size() == 9);
+  CHECK(labels[0] == "time");
+  CHECK(labels[2] == "state [-]");
+  const std::vector<std::string> names =
+      read_string_array_attribute(h5, "observers/rub_state", "State Names");
+  REQUIRE(states.rows() == 4);
+  for (int j = 0; j < 4; ++j) {
+    const rotor::RevolutionStats& r = c.revolutions[static_cast<size_t>(j)];
+    CHECK(states(j, 0) == r.t_begin);
+    CHECK(states(j, 1) == r.t_end);
+    CHECK(states(j, 2) == static_cast<double>(r.state));
+    CHECK(states(j, 5) == r.whirl_ratio);
+    CHECK(states(j, 6) == r.peak_force);
+  }
+  CHECK(names[static_cast<size_t>(states(3, 2))] == "backward whirl");
+  CHECK(states(3, 3) > 0.95);   // contact fraction
+  CHECK(states(3, 5) < -10.0);  // whirl against the spin
+
+  // The phase of the rotor centre: wrapped into (-pi, pi], unwrapped falling by r_w turns.
+  const Eigen::MatrixXd phase = read_series(h5, "observers/rotor_phase");
+  REQUIRE(phase.rows() == static_cast<Eigen::Index>(rub.history().t.size()));
+  CHECK(phase.col(3).maxCoeff() <= 3.14159265358979323846);
+  CHECK(phase.col(3).minCoeff() > -3.14159265358979323846);
+  const rotor::RevolutionStats& last = c.revolutions.back();
+  const double dpsi = phase(last.end_sample, 4) - phase(last.first_sample, 4);
+  const double dgamma = phase(last.end_sample, 5) - phase(last.first_sample, 5);
+  CHECK(dgamma == Approx(2.0 * 3.14159265358979323846).epsilon(1e-3));
+  CHECK(dpsi / dgamma == Approx(last.whirl_ratio).epsilon(1e-12));
+  // The run's own series are still there.
+  CHECK(read_series(h5, "links/rub").rows() == phase.rows());
+}
