@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <cstring>
 #include <filesystem>
@@ -202,9 +203,46 @@ void positive(const MapReader& m, const std::string& key, const std::string& uni
 
 }  // namespace
 
+bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& o) {
+  const MapReader rs = top.sub("rub_scenario", "rub_scenario");
+  if (!rs.has("active_bearing")) return false;
+  const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
+  m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
+           "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed"},
+          "the active bearing");
+  o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
+  o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
+                      ? control::ActuatorLaw::kPid
+                      : control::ActuatorLaw::kFeedbackLinearisation;
+  control::TrajectoryParams& t = o.cascade.trajectory;
+  o.cascade.T_c = m.number("T_c", "s", o.cascade.T_c);
+  t.r_limit = m.number("r_limit", "m", t.r_limit);
+  t.r_release = m.number("r_release", "m", t.r_release);
+  t.f_perm = m.number("f_perm", "N", t.f_perm);
+  t.k_perm = m.number("k_perm", "N/m", t.k_perm);
+  t.A = m.number("A", "m/s", t.A);
+  positive(m, "T_c", "s", o.cascade.T_c);
+  positive(m, "k_perm", "N/m", t.k_perm);
+  positive(m, "f_perm", "N", t.f_perm, true);
+  rotor::SensorOptions& so = o.sensors;
+  so.displacement_noise = m.number("displacement_noise", "m", so.displacement_noise);
+  so.displacement_quantum = m.number("displacement_quantum", "m", so.displacement_quantum);
+  so.force_noise = m.number("force_noise", "N", so.force_noise);
+  so.latency = m.number("latency", "s", so.latency);
+  positive(m, "displacement_noise", "m", so.displacement_noise, true);
+  positive(m, "displacement_quantum", "m", so.displacement_quantum, true);
+  positive(m, "force_noise", "N", so.force_noise, true);
+  positive(m, "latency", "s", so.latency, true);
+  const int seed = m.integer("seed", 1);
+  if (seed < 0) m.fail("seed", "", "must be >= 0, got " + std::to_string(seed));
+  so.seed = static_cast<std::uint64_t>(seed);
+  return true;
+}
+
 rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
   const MapReader m = top.sub("rub_scenario", "rub_scenario");
-  m.allow({"case", "rig", "speed", "t_load", "ring", "contact", "drive", "excitations"},
+  m.allow({"case", "rig", "speed", "t_load", "ring", "contact", "drive", "excitations",
+           "active_bearing"},
           "a rub scenario");
   rotor::RubScenarioSpec spec;
   const bool preset = m.has("case");

@@ -27,6 +27,7 @@
 #include "engine/data.h"
 #include "engine/time_function.h"
 #include "rotor/rub_scenarios.h"
+#include "rotor/controlled_scenarios.h"
 #include "rotor/rub_state.h"
 #include "rotor/shaft.h"
 
@@ -37,6 +38,10 @@ class MapReader;
 /// The map `rub_scenario` of the scenario's top-level map; the rig options' engine Options are
 /// left at their defaults (the caller puts the file's `options` in). Throws ScenarioError.
 rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top);
+/// The optional map `rub_scenario.active_bearing`: the ring on the active auxiliary bearing with
+/// the cascade controller (rotor/controlled_scenarios.h) instead of its mount. Returns false when
+/// absent. Throws ScenarioError.
+bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& options);
 }  // namespace scenario_yaml
 
 /// The rub-state analysis of one run. Usage (app/main.cpp `rubsim run`):

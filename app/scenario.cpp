@@ -390,9 +390,14 @@ class ScenarioReader {
       if (body_names_.count(name))
         source_.fail(mark, std::string("rub_scenario: a body named '") + name +
                                "' exists already (the rig brings bodies 'rotor' and 'ring')");
+    rotor::ControlledScenarioOptions active;
+    const bool controlled = read_active_bearing_section(top, active);
     rotor::RubScenario sc;
     try {
-      sc = rotor::add_rub_scenario(builder_, spec);
+      if (controlled)
+        sc = rotor::add_controlled_rub_scenario(builder_, spec, active).scenario;
+      else
+        sc = rotor::add_rub_scenario(builder_, spec);
     } catch (const std::invalid_argument& e) {
       source_.fail(mark, std::string("rub_scenario: ") + e.what());
     }
