@@ -42,4 +42,15 @@ if(RUBSIM_BUILD_TESTS)
                    -o ${studies_out}/jeffcott_runup.csv)
   set_tests_properties(example_runup_jeffcott_analysis PROPERTIES
                        FIXTURES_REQUIRED example_runup_jeffcott TIMEOUT 120 LABELS example)
+  # The thesis' speeding-up experiment [T 4.1.3] on the 40 mm rig, with a run-down.
+  add_test(NAME example_runup_rig40
+           COMMAND rubsim run ${studies}/rig40_runup.yaml -o ${studies_out}/rig40_runup.h5 --quiet)
+  set_tests_properties(example_runup_rig40 PROPERTIES
+                       FIXTURES_SETUP example_runup_rig40 TIMEOUT 300 LABELS example)
+  add_test(NAME example_runup_rig40_analysis
+           COMMAND rubsim runup ${studies_out}/rig40_runup.h5
+                   --rub "{disk_frame: rotor/node15, ring_frame: ring/plane, contact: rub, clearance: 0.3e-3}"
+                   -o ${studies_out}/rig40_runup.csv)
+  set_tests_properties(example_runup_rig40_analysis PROPERTIES
+                       FIXTURES_REQUIRED example_runup_rig40 TIMEOUT 120 LABELS example)
 endif()
