@@ -22,3 +22,5 @@ rubsim_add_test(test_rotor_rub_yaml SOURCES test_rub_yaml.cpp LIBS rubsim_app_li
 rubsim_add_test(test_rotor_drive SOURCES test_drive.cpp LIBS rubsim_rotor_element)
 # Controlled rub scenarios on the active auxiliary bearing (rotor/controlled_scenarios.h).
 rubsim_add_test(test_rotor_controlled SOURCES test_controlled_scenarios.cpp LIBS rubsim_rotor_element)
+# Energy bookkeeping of a rubbing rotor and the laws at every step.
+rubsim_add_test(test_rotor_rub_energy SOURCES test_rub_energy.cpp LIBS rubsim_contacts rubsim_elements)
