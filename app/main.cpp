@@ -91,7 +91,11 @@ int run_command(const RunArgs& args) {
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
   const std::string rub_summary = rub.finish(writes ? output : "");
   if (!args.quiet) {
-    std::cout << rubsim::format_summary(summary) << rub_summary << "output:                "
+    std::string controllers;
+    for (size_t c = 0; c < model.controllers.size(); ++c)
+      controllers += model.controllers[c].controller->summary(*data.controllers[c].state);
+    std::cout << rubsim::format_summary(summary) << rub_summary << controllers
+              << "output:                "
               << (writes ? output : "none (output_interval: 0)") << "\n";
   }
   return kExitOk;

@@ -173,6 +173,20 @@ std::vector<std::string> CascadeController::output_labels() const {
           "Omega [rad/s]"};
 }
 
+std::string CascadeController::summary(const ControllerState& state) const {
+  const auto& s = static_cast<const CascadeState&>(state);
+  const TrajectoryState& tr = s.trajectory;
+  auto time = [](double t) { return std::isnan(t) ? std::string("never") : std::to_string(t) + " s"; };
+  std::string out = "controller '" + o_.name + "': " + std::to_string(tr.activations) +
+                    " activation(s), last on " + time(tr.t_on) + ", last off " + time(tr.t_off) +
+                    ", phase at the end " + to_string(tr.phase) + "\n";
+  out += "  samples " + std::to_string(s.samples) + ": current limit 60/61 " +
+         std::to_string(s.saturated_samples[0]) + "/" + std::to_string(s.saturated_samples[1]) +
+         ", stroke clamp " + std::to_string(s.stroke_clamp_samples) + ", gap clamp " +
+         std::to_string(s.gap_clamp_samples) + "\n";
+  return out;
+}
+
 void CascadeController::output(const ControllerState& state, double* v) const {
   const auto& s = static_cast<const CascadeState&>(state);
   const TrajectoryState& tr = s.trajectory;

@@ -128,6 +128,9 @@ class CascadeController : public Controller {
   void validate(const Model& model, int ny, int nu, double period) const override;
   std::vector<std::string> output_labels() const override;
   void output(const ControllerState& state, double* values) const override;
+  /// Activations, the last switch-on and -off times, samples at the current and stroke limits
+  /// and with the target clamped to the gap.
+  std::string summary(const ControllerState& state) const override;
 
   const CascadeOptions& options() const { return o_; }
   /// The PD gains (C10) or (C11) in use, per actuator.

@@ -98,6 +98,12 @@ class Controller {
     (void)state;
     (void)values;
   }
+  /// Lines for the run summary after a run (e.g. when it switched on and off, limits reached);
+  /// empty: none.
+  virtual std::string summary(const ControllerState& state) const {
+    (void)state;
+    return {};
+  }
 };
 
 /// A controller in the model with its period, sensors and output signals.
