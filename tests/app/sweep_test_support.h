@@ -18,16 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/files.h"
+
 namespace rubsim::sweep_test {
 
 namespace fs = std::filesystem;
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 inline void write_file(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());

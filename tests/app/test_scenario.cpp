@@ -23,6 +23,7 @@
 #include "engine/simulate.h"
 #include "engine/step.h"
 #include "tests/support/models.h"
+#include "tests/support/files.h"
 #include "tests/support/tolerances.h"
 
 using namespace rubsim;
@@ -33,12 +34,7 @@ namespace {
 
 const std::string kExamples = std::string(RUBSIM_SOURCE_DIR) + "/examples/";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 /// A fresh file path in the test's output folder.
 std::string output_file(const std::string& name) {

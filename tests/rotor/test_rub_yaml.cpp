@@ -21,6 +21,7 @@
 #include "engine/simulate.h"
 #include "engine/step.h"
 #include "rotor/rub_scenarios.h"
+#include "tests/support/files.h"
 
 using namespace rubsim;
 using Catch::Matchers::Contains;
@@ -30,12 +31,7 @@ namespace {
 
 const std::string kExamples = std::string(RUBSIM_SOURCE_DIR) + "/examples/";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
