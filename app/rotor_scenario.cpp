@@ -208,7 +208,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   if (!rs.has("active_bearing")) return false;
   const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
   m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
-           "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed"},
+           "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
+           "d_membrane", "d_A", "d_C", "yield_compensation"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -221,9 +222,17 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.f_perm = m.number("f_perm", "N", t.f_perm);
   t.k_perm = m.number("k_perm", "N/m", t.k_perm);
   t.A = m.number("A", "m/s", t.A);
+  t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   positive(m, "T_c", "s", o.cascade.T_c);
   positive(m, "k_perm", "N/m", t.k_perm);
   positive(m, "f_perm", "N", t.f_perm, true);
+  ActiveBearingParameters& lp = o.bearing;  // linkage damping (docs/active-bearing.md)
+  lp.d_membrane = m.number("d_membrane", "N s/m", lp.d_membrane);
+  lp.d_A = m.number("d_A", "N m s", lp.d_A);
+  lp.d_C = m.number("d_C", "N m s", lp.d_C);
+  positive(m, "d_membrane", "N s/m", lp.d_membrane, true);
+  positive(m, "d_A", "N m s", lp.d_A, true);
+  positive(m, "d_C", "N m s", lp.d_C, true);
   rotor::SensorOptions& so = o.sensors;
   so.displacement_noise = m.number("displacement_noise", "m", so.displacement_noise);
   so.displacement_quantum = m.number("displacement_quantum", "m", so.displacement_quantum);

@@ -362,4 +362,68 @@ std::string run_up_csv(const RunUpAnalysis& a) {
   return out.str();
 }
 
+RunForces run_forces(const rotor::RubHistory& h, double t_from) {
+  RunForces f;
+  f.t_from = t_from;
+  const size_t n = h.t.size();
+  size_t k0 = static_cast<size_t>(std::lower_bound(h.t.begin(), h.t.end(), t_from) - h.t.begin());
+  if (k0 >= n)
+    throw std::invalid_argument("twin comparison: no sample at or after t = " + std::to_string(t_from) +
+                                " s (the run ends at " + (n ? std::to_string(h.t.back()) : "-") + " s)");
+  double impulse = 0.0;
+  const bool has_gamma = h.gamma.size() == n;
+  for (size_t k = k0; k < n; ++k) {
+    const double la = h.la_N.empty() ? 0.0 : std::max(0.0, h.la_N[k]);
+    f.peak_force = std::max(f.peak_force, la);
+    if (has_gamma && h.gamma[k] >= h.gamma[k0] + 2.0 * M_PI)
+      f.peak_after_first_revolution = std::max(f.peak_after_first_revolution, la);
+    if (k + 1 < n) impulse += la * (h.t[k + 1] - h.t[k]);
+    ++f.samples;
+  }
+  const double span = h.t[n - 1] - h.t[k0];
+  f.mean_force = span > 0.0 ? impulse / span : f.peak_force;
+  return f;
+}
+
+rotor::RubHistory rotor_phase_from_h5(const std::string& path) {
+  const std::string group = "observers/rotor_phase";
+  const Eigen::MatrixXd m = read_series(path, group);
+  const std::vector<std::string> labels = read_column_labels(path, group);
+  const int cx = column(labels, "x [m]", path, group), cy = column(labels, "y [m]", path, group);
+  const int cf = column(labels, "la_N (contact force) [N]", path, group);
+  const int cg = column(labels, "gamma [rad]", path, group);
+  rotor::RubHistory h;
+  for (Eigen::Index k = 0; k < m.rows(); ++k) {
+    h.t.push_back(m(k, 0));
+    h.x.push_back(m(k, cx));
+    h.y.push_back(m(k, cy));
+    h.la_N.push_back(m(k, cf));
+    h.gamma.push_back(m(k, cg));
+  }
+  return h;
+}
+
+std::string format_twin_comparison(const RunForces& c, const RunForces& u,
+                                   const std::string& twin_path) {
+  auto reduction = [](double controlled, double uncontrolled) {
+    std::ostringstream o;
+    if (uncontrolled > 0.0)
+      o << std::fixed << std::setprecision(1) << -100.0 * (1.0 - controlled / uncontrolled) << " %";
+    else
+      o << "n/a";
+    return o.str();
+  };
+  std::ostringstream o;
+  o << "against the uncontrolled twin " << twin_path << " (both from t = " << c.t_from << " s):\n"
+    << std::setprecision(4)
+    << "  peak force:           " << c.peak_force << " N against " << u.peak_force << " N ("
+    << reduction(c.peak_force, u.peak_force) << ")\n"
+    << "  mean force:           " << c.mean_force << " N against " << u.mean_force << " N ("
+    << reduction(c.mean_force, u.mean_force) << ")\n"
+    << "  peak after 1st rev.:  " << c.peak_after_first_revolution << " N against "
+    << u.peak_after_first_revolution << " N ("
+    << reduction(c.peak_after_first_revolution, u.peak_after_first_revolution) << ")\n";
+  return o.str();
+}
+
 }  // namespace rubsim

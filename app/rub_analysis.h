@@ -85,6 +85,36 @@ struct RubFigures {
 RubFigures rub_figures(const rotor::RubHistory& history,
                        const rotor::RubStateOptions& options = {});
 
+// ---- controlled run against its uncontrolled twin ------------------------------------------
+//
+// (RA4) over the samples k with t_k >= t_from of a run's rub history (observers/rotor_phase of
+//       its result file: the same RubHistory the run summary classifies):
+//         peak force  max_k la_N,k;  mean force  sum_k la_N,k (t_{k+1} - t_k) / (t_n - t_from)
+//         peak after the first revolution  the same max over t_k >= t_1, where t_1 is the first
+//         sample one spin revolution after t_from (gamma_k >= gamma(t_from) + 2 pi): leaves out
+//         the first impact ([T 4.2.2] quotes the force after it)
+//       and the reduction of a figure  1 - controlled / uncontrolled  [T 4.2.2: -96 %].
+
+/// (RA4) figures of one run from t_from on.
+struct RunForces {
+  double t_from = 0.0;       ///< [s]
+  double peak_force = 0.0;   ///< [N]
+  double mean_force = 0.0;   ///< [N]
+  double peak_after_first_revolution = 0.0;  ///< [N]; 0 if the run is shorter
+  int samples = 0;           ///< samples used
+};
+
+/// (RA4) of a history. Throws std::invalid_argument if no sample lies at or after t_from.
+RunForces run_forces(const rotor::RubHistory& history, double t_from);
+
+/// The history observers/rotor_phase of a result file (t, x, y, gamma, la_N; the rest empty).
+/// Throws std::runtime_error naming the file when the series is missing (not a rub run).
+rotor::RubHistory rotor_phase_from_h5(const std::string& path);
+
+/// The summary lines: both runs' figures from t_from and the reductions in percent.
+std::string format_twin_comparison(const RunForces& controlled, const RunForces& uncontrolled,
+                                   const std::string& twin_path);
+
 // ---- run-up / run-down ---------------------------------------------------------------------
 
 /// Settings of (RU3) and the classification.

@@ -54,6 +54,16 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
     }
   }
   J_inv_ = o_.model.J.inverse();
+  // (C21a) static compliance of the closed actuator loop seen at the ring: a ring force F loads
+  // the actuator coordinates with J^T F, which the loop balances with the stiffness K_q
+  // (feedback linearisation cancels the model and leaves M diag(k0); the PID adds diag(K_P) to
+  // the membranes C; its integral part is held in contact), so the ring yields J K_q^-1 J^T F.
+  Eigen::Matrix2d K_q = o_.model.C;
+  if (o_.law == ActuatorLaw::kFeedbackLinearisation)
+    K_q = o_.model.M * Eigen::Vector2d(gains_[0].k0, gains_[1].k0).asDiagonal();
+  else
+    for (int j = 0; j < 2; ++j) K_q(j, j) += o_.pid[static_cast<size_t>(j)].K_P;
+  yield_compliance_ = o_.model.J * K_q.inverse() * o_.model.J.transpose();
 }
 
 std::unique_ptr<ControllerState> CascadeController::make_state() const {
@@ -100,6 +110,7 @@ void CascadeController::sample(double t, const double* y, int ny, double* u, int
     meas.r_r = r_r;
     meas.r_a = r_a;
     meas.Omega = s.Omega;
+    if (s.estimator.valid) meas.r_yield = yield_compliance_ * s.estimator.F_c;  // (C21a)
     trajectory_update(o_.trajectory, T, t, meas, s.trajectory, s.target);
     if (s.trajectory.clamped_gap) ++s.gap_clamp_samples;
   }

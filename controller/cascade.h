@@ -4,7 +4,9 @@
 //
 //   1. actuator coordinates q: measured (actuator probes), or from the ring probes through the
 //      bearing model's inverse kinematics (BM2); q' by (C12)
-//   2. activation and target trajectory (C15)-(C22) [T 2.5]: ring target r_a,d, r'_a,d, r''_a,d;
+//   2. activation and target trajectory (C15)-(C22) [T 2.5]: ring target r_a,d, r'_a,d, r''_a,d
+//      (the yield of (C21a) from the last sample's contact-force estimate and the loop's
+//      static compliance J K_q^-1 J^T);
 //      or a prescribed target (the tracking runs of [T 2.6.1])
 //   3. (C23) actuator target q_d = r^-1(r_a,d), q'_d = J^-1 r'_a,d, q''_d = J^-1 r''_a,d,
 //      each |q_d| clamped to the stroke (reported)
@@ -140,6 +142,7 @@ class CascadeController : public Controller {
   CascadeOptions o_;
   std::array<PdGains, 2> gains_{};
   Eigen::Matrix2d J_inv_ = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d yield_compliance_ = Eigen::Matrix2d::Zero();  ///< (C21a) J K_q^-1 J^T [m/N]
 };
 
 }  // namespace rubsim::control

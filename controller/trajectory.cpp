@@ -137,8 +137,14 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
       break;
   }
   const double rho_min = std::max(-p.r_a_max, p.r_release - p.delta0);
-  if (s.rho > 0.0) {  // (C21)
-    s.rho = 0.0;
+  // (C21a) yield compensation: the bound pulled in by the ring's yield under the rotor's push
+  // (in contact only; never below rho_min).
+  const Eigen::Vector2d e_r(std::cos(s.phi_c), std::sin(s.phi_c));
+  s.rho_max = 0.0;
+  if (p.yield_compensation && s.phase == Phase::kContact)
+    s.rho_max = std::max(rho_min, -std::max(0.0, y.r_yield.dot(e_r)));
+  if (s.rho > s.rho_max) {  // (C21)
+    s.rho = s.rho_max;
     rho_dot = 0.0;
     s.clamped_gap = true;
   } else if (s.rho < rho_min) {

@@ -26,6 +26,12 @@
 //         target never lets the rotor deflection exceed the clearance delta0 [T 2.1] (reported
 //         when it acts) — and never nearer than r_release: the ring does not push the rotor below
 //         the release threshold, nor through the centre (where phi would flip the target)
+//   (C21a) yield compensation (in contact, option yield_compensation): the upper bound 0 of
+//         (C21) becomes rho_max = max(rho_min, -max(0, y . e)), y = C_loop F_c the yield of the
+//         ring under the contact-force estimate F_c (C24) of the last sample through the closed
+//         actuator loop's static compliance C_loop (the cascade computes it): the target is
+//         pulled back by as much as the rotor's push moves the ring, so the ring wall, not only
+//         its target, stays at delta0 from the undeformed rotor centre
 //   (C22) release: rho moves to 0 at v_return, still synchronised with phi_c (separates the
 //         contact and returns the ring to concentric)
 // In phase 0 the target is the concentric position (the actuator loop keeps holding it).
@@ -64,6 +70,7 @@ struct TrajectoryParams {
   double rate_min_radius = 5e-6;     ///< phi' is not updated while r is below this (noise) [m]
   bool orbit_rate_from_shaft_speed = false;  ///< phi' = measured shaft speed Omega instead of (C15)
   bool contact_radial_feedforward = false;   ///< (C20): rho' includes r' in contact too
+  bool yield_compensation = true;            ///< (C21a): the bound pulled back by the yield
 };
 
 /// Throws std::invalid_argument naming `owner` and the parameter if it is not admissible.
@@ -73,6 +80,8 @@ struct TrajectoryMeasurement {
   Eigen::Vector2d r_r = Eigen::Vector2d::Zero();  ///< rotor centre at the bearing plane [m]
   Eigen::Vector2d r_a = Eigen::Vector2d::Zero();  ///< ring centre [m]
   double Omega = 0.0;                             ///< shaft speed [rad/s]
+  Eigen::Vector2d r_yield = Eigen::Vector2d::Zero();  ///< (C21a) the ring's expected yield under
+                                                      ///< the estimated contact force [m]
 };
 
 /// The ring target r_a,d and its first two time derivatives (C20) [m, m/s, m/s^2].
@@ -93,7 +102,8 @@ struct TrajectoryState {
   double r_c = 0.0, phi_c = 0.0;  ///< (C16) compensated [m], [rad]
   double r_N = 0.0;               ///< measured |r_r - r_a| [m]
   double r_Nd = 0.0;              ///< desired r_N [m]
-  double rho = 0.0;               ///< target ring radius (C20), <= 0 [m]
+  double rho = 0.0;               ///< target ring radius (C20), <= rho_max [m]
+  double rho_max = 0.0;           ///< upper bound of rho (C21), (C21a) [m]
   double below_since = std::numeric_limits<double>::quiet_NaN();  ///< r < r_release since [s]
   bool clamped_gap = false;     ///< (C21) rho <= 0 acted at this sample
   bool clamped_radius = false;  ///< (C21) the lower bound of rho acted at this sample

@@ -6,9 +6,10 @@
 # [T]: "synchronous full annular rub", the contact force reduced by 96 %, the deflection below
 # the gap.
 #
-# rubsim (rotor/README.md, "Controlled rub scenarios"): no backward whirl; mean contact force
-# about 12 N against 1.7 kN uncontrolled, but partial rub with the rotor deflection above the gap
-# (the closed actuator loop is soft; open, see the issue notes).
+# rubsim (rotor/README.md "Controlled rub scenarios", docs/validation.md): synchronous full
+# annular rub after the catch, about 25 N against 2.8 kN mean uncontrolled, the rotor deflection
+# below the gap from the second revolution on (yield compensation (C21a), docs/controller.md).
+# `rubsim run` this file with `--twin` naming the uncontrolled twin's result for the reductions.
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (5 revolutions) after the load

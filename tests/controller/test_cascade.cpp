@@ -214,7 +214,8 @@ struct RubRun {
 /// The rub plant with the cascade controller "cascade".
 test::BearingPlant rub_plant(double F_u, double noise_q = 0.0, double output_interval = 0.0,
                              ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation,
-                             double k_perm = 5e5) {
+                             double k_perm = 5e5,
+                             bool yield_compensation = true) {
   BearingModel m;
   m.M << 6.0, 0.5, 0.5, 10.0;
   m.D << 30.0, 5.0, 5.0, 60.0;
@@ -229,6 +230,7 @@ test::BearingPlant rub_plant(double F_u, double noise_q = 0.0, double output_int
   o.trajectory.f_perm = 20.0;
   o.trajectory.k_perm = k_perm;  // FL: about the loop's static stiffness M k0 (4e5 ... 6.8e5 N/m)
   o.trajectory.v_return = 0.01;
+  o.trajectory.yield_compensation = yield_compensation;
   o.law = law;
   test::BearingPlantOptions po;
   po.plant = m;
@@ -244,8 +246,9 @@ test::BearingPlant rub_plant(double F_u, double noise_q = 0.0, double output_int
 }
 
 RubRun rub_cycle(double F_u, double noise_q = 0.0,
-                 ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation, double k_perm = 5e5) {
-  const test::BearingPlant plant = rub_plant(F_u, noise_q, 0.0, law, k_perm);
+                 ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation, double k_perm = 5e5,
+                 bool yield_compensation = true) {
+  const test::BearingPlant plant = rub_plant(F_u, noise_q, 0.0, law, k_perm, yield_compensation);
   const double dt = plant.model.options.dt, t_off = 0.25;
   Data data = make_data(plant.model);
   RubRun r;
@@ -320,14 +323,28 @@ TEST_CASE("a Jeffcott rotor is caught, rubs at the target force, and is released
     CHECK(r.est_rms < 0.15 * r.la_mean);  // the filter's lag on the force turning at 10 Hz
     CHECK(r.saturated == 0);
   }
-  SECTION("free orbit 0.52 mm: the target is clamped concentric; the ring's compliance decides") {
+  SECTION("free orbit 0.52 mm: the target is clamped; the yield compensation holds the gap") {
     const RubRun r = rub_cycle(100.0);
     print("F_u 100 N", r);
-    CHECK(r.phases == kCycle);
+    // Caught, held, released; the end of the load (at 0.25 s) may re-activate it briefly (the
+    // rotor swinging back through r_limit), but it ends inactive.
+    REQUIRE(r.phases.size() >= kCycle.size());
+    CHECK(std::vector<Phase>(r.phases.begin(), r.phases.begin() + 4) ==
+          std::vector<Phase>(kCycle.begin(), kCycle.begin() + 4));
+    CHECK(r.phases.back() == Phase::kInactive);
     CHECK(r.gap_clamps > 0);
     CHECK(r.la_min > 0.0);
-    // Beyond delta0 by no more than the contact force over the ring loop's stiffness M k0.
-    CHECK(r.r_max_controlled < 0.3e-3 + r.la_max / (6.0 * 67541.7) + 5e-6);
+    // (C21a): the ring wall held at delta0, so the deflection stays at the gap within the
+    // contact tolerance (10 um) ...
+    CHECK(r.r_max_controlled < 0.3e-3 + 10e-6);
+    // ... where without it the rotor passes the gap by the ring loop's yield, contact force over
+    // M k0 (6 and 10 kg ring masses: 4e5 ... 6.8e5 N/m).
+    const RubRun r0 = rub_cycle(100.0, 0.0, ActuatorLaw::kFeedbackLinearisation, 5e5, false);
+    print("F_u 100 N, no (C21a)", r0);
+    CHECK(r0.phases == kCycle);
+    CHECK(r0.r_max_controlled > 0.3e-3 + 0.5 * r0.la_max / (10.0 * 67541.7));
+    CHECK(r0.r_max_controlled < 0.3e-3 + r0.la_max / (6.0 * 67541.7) + 5e-6);
+    CHECK(r.la_mean > r0.la_mean);  // holding the rotor at the gap takes more force
   }
   SECTION("PID [T Table 2.3], integral part off in contact") {
     const RubRun r = rub_cycle(60.0, 0.0, ActuatorLaw::kPid, 8e5);  // k_perm about P

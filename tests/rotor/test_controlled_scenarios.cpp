@@ -22,12 +22,15 @@ using namespace rubsim::rotor;
 namespace {
 
 constexpr double kWindow = 2e-4;  // the rig's sample period [T 3.4] [s]
+constexpr double kLate = 0.1;     // "after the catch": the last 0.1 s (about one revolution) [s]
+constexpr double kGap = 0.3e-3;   // delta0 of the 12 mm rig [T 3] [m]
 
 struct Outcome {
   RubSummary summary;
   double peak_force = 0.0;      ///< after t_load, impulse per 5 kHz window / window [N]
   double mean_force = 0.0;      ///< after t_load [N]
   double max_deflection = 0.0;  ///< |rotor centre| (ground) after t_load [m]
+  double late_deflection = 0.0; ///< the same over the last kLate seconds (after the catch) [m]
   double max_current = 0.0;     ///< [A]
   double final_ring = 0.0;      ///< |ring centre| at the end [m]
   int final_phase = -1;         ///< cascade phase at the end (0 inactive)
@@ -52,7 +55,9 @@ Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_
       total += impulse;
       impulse = 0.0;
     }
-    out.max_deflection = std::max(out.max_deflection, d.frames[static_cast<size_t>(recipe.disk_frame)].r.head<2>().norm());
+    const double deflection = d.frames[static_cast<size_t>(recipe.disk_frame)].r.head<2>().norm();
+    out.max_deflection = std::max(out.max_deflection, deflection);
+    if (d.t > m.options.t_end - kLate) out.late_deflection = std::max(out.late_deflection, deflection);
     for (Eigen::Index i = 0; i < d.signals.size(); ++i) out.max_current = std::max(out.max_current, std::abs(d.signals(i)));
   };
   simulate(model, data, ro);
@@ -79,10 +84,11 @@ RubScenarioOptions short_run(double t_end) {
 
 void report(const char* name, const Outcome& u, const Outcome& k) {
   std::printf("%s: uncontrolled %s, peak %.0f N, mean %.0f N, deflection %.3f mm | controlled %s, peak %.0f N, "
-              "mean %.1f N, deflection %.3f mm, max current %.2f A, final phase %d, ring %.3f mm\n",
+              "mean %.1f N, deflection %.3f mm (last %.1f s: %.3f mm), max current %.2f A, final phase %d, "
+              "ring %.3f mm\n",
               name, to_string(u.summary.dominant), u.peak_force, u.mean_force, u.max_deflection * 1e3,
-              to_string(k.summary.dominant), k.peak_force, k.mean_force, k.max_deflection * 1e3, k.max_current,
-              k.final_phase, k.final_ring * 1e3);
+              to_string(k.summary.dominant), k.peak_force, k.mean_force, k.max_deflection * 1e3, kLate,
+              k.late_deflection * 1e3, k.max_current, k.final_phase, k.final_ring * 1e3);
 }
 
 }  // namespace
@@ -100,4 +106,17 @@ TEST_CASE("controlled 12 mm rig, 500 rpm, arising load: backward whirl avoided, 
   CHECK(k.mean_force < 0.1 * u.mean_force);
   CHECK(k.peak_force < 0.2 * u.peak_force);
   CHECK(k.max_current <= 5.0 + 1e-12);  // current limit
+  // [T 4.2.2]: the deflection below the gap. The catch itself overshoots (the ring yields to the
+  // first impacts); after it the yield compensation (C21a) keeps the ring wall at delta0.
+  CHECK(k.late_deflection < kGap);
+
+  // Without the yield compensation the soft actuator loop lets the rotor past the gap.
+  ControlledScenarioOptions o;
+  o.cascade.trajectory.yield_compensation = false;
+  const ControlledRubScenario c0 =
+      make_controlled_rub_scenario(RubScenarioKind::kRig12SynchronousLoad500rpm, so, o);
+  const Outcome k0 = run(c0.scenario, c0.scenario.rig.model, c0.controller, c0.bearing.ring_frame);
+  report("[T 4.2.2] 500 rpm load, no (C21a)", u, k0);
+  CHECK(k0.late_deflection > kGap);    // the ring yields by F / (M k0)
+  CHECK(k0.mean_force < k.mean_force);  // ... and pushes less
 }
