@@ -4,6 +4,8 @@
 # uncontrolled, impacts to 500 N and then backward whirl with forces to 200 N; controlled, the
 # contact force stays below 40 N after the first impact.
 # Measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
+# rubsim (rotor/README.md "Controlled rub scenarios"): NOT reproduced: rolling backward whirl
+# (r_w -133) as in the hammer case.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6

@@ -5,6 +5,9 @@
 # into the auxiliary bearing. [T]: the controller switches on just before the first contact,
 # "backward whirling" is avoided, the contact force is reduced by 95 % (3200 N uncontrolled), the
 # deflection by 40 %, and the ring separates from the rotor after the impact.
+# rubsim (rotor/README.md "Controlled rub scenarios"): NOT reproduced. With dry friction the
+# rotor locks into rolling backward whirl (r_w -133 = -R/delta0) on the light linkage ring within
+# 30 ms of the first impact; at mu = 0.2 control avoids the whirl (partial rub, -95 % mean).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (6 revolutions) after the blow
