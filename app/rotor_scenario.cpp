@@ -209,7 +209,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
   m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
-           "d_membrane", "d_A", "d_C", "yield_compensation"},
+           "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -230,6 +230,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   lp.d_membrane = m.number("d_membrane", "N s/m", lp.d_membrane);
   lp.d_A = m.number("d_A", "N m s", lp.d_A);
   lp.d_C = m.number("d_C", "N m s", lp.d_C);
+  lp.stroke_stops = m.boolean("stroke_stops", lp.stroke_stops);
   positive(m, "d_membrane", "N s/m", lp.d_membrane, true);
   positive(m, "d_A", "N m s", lp.d_A, true);
   positive(m, "d_C", "N m s", lp.d_C, true);
