@@ -11,9 +11,11 @@ target_link_libraries(rubsim_app_lib PUBLIC rubsim_engine rubsim_rotor rubsim_ro
 find_package(MPI COMPONENTS C QUIET)
 find_package(Threads REQUIRED)
 
-add_executable(rubsim main.cpp sweep_command.cpp)
+add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp)
 target_link_libraries(rubsim PRIVATE rubsim_app_lib CLI11::CLI11 Threads::Threads rubsim_flags)
-target_compile_definitions(rubsim PRIVATE RUBSIM_VERSION="${PROJECT_VERSION}")
+# `rubsim plot` / `rubsim compare` run the scripts of the source tree (app/script_commands.h).
+target_compile_definitions(rubsim PRIVATE RUBSIM_VERSION="${PROJECT_VERSION}"
+                           RUBSIM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 if(MPI_C_FOUND)
   target_link_libraries(rubsim PRIVATE MPI::MPI_C)
   # The C API only (Open MPI's and MPICH's mpi.h pull in the deprecated C++ bindings otherwise).

@@ -1,10 +1,11 @@
 // rubsim: the command-line program. One function per subcommand; main() only parses and
 // dispatches, and turns exceptions into the exit codes below.
 //
-//   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--quiet]
+//   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--twin TWIN.h5 [--twin-from T]] [--quiet]
 //   rubsim modal SCENARIO [-o FILE] [--speeds A:B:N] [--modes N] [--quiet]
 //   rubsim sweep SWEEP [-o DIR] [-j N] [--retry-failed] [--quiet]      (app/sweep_command.h)
 //   rubsim runup RESULT [RUNDOWN] --rub SPEC [--bin-width W] [-o CSV]  (app/sweep_command.h)
+//   rubsim plot RESULT --what WHAT -o PNG ... / rubsim compare A B ...  (app/script_commands.h)
 //   rubsim --version
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
@@ -12,6 +13,9 @@
 // `sweep`: a case failed, the summary says which).
 // Errors are one line on stderr, "rubsim: error: ...".
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -21,8 +25,10 @@
 #include <string>
 
 #include "app/modal_command.h"
+#include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
+#include "app/script_commands.h"
 #include "app/sweep_command.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
@@ -49,6 +55,8 @@ struct RunArgs {
   std::string output;           ///< empty: default_output_path(scenario)
   std::optional<double> t_end;  ///< [s]
   std::optional<double> dt;     ///< [s]
+  std::string twin;             ///< result file of the uncontrolled twin (rub runs); empty: none
+  std::optional<double> twin_from;  ///< [s]; default: the first contact of either run
   bool quiet = false;
 };
 
@@ -63,7 +71,33 @@ void add_run_command(CLI::App& app, RunArgs& args) {
   run->add_option("--t-end", args.t_end, "end time [s], replaces options.t_end");
   run->add_option("--dt", args.dt,
                   "time step [s], replaces options.dt (must divide options.output_interval)");
+  run->add_option("--twin", args.twin,
+                  "result file of the uncontrolled twin: the summary adds peak and mean contact "
+                  "force and orbit radius of both runs and the reductions in percent");
+  run->add_option("--twin-from", args.twin_from,
+                  "compare from this time [s] (default: the first contact of either run)");
   run->add_flag("-q,--quiet", args.quiet, "no progress lines and no summary");
+}
+
+/// The --twin lines of the run summary (RA4, app/rub_analysis.h).
+std::string twin_lines(const RunArgs& args, const rubsim::RunRubAnalysis& rub,
+                       const std::string& output) {
+  if (args.twin.empty()) return "";
+  if (!rub.active()) throw InputError("--twin: the scenario has no rotor-ring rub contact");
+  if (output.empty()) throw InputError("--twin: the run writes no output (output_interval: 0)");
+  // Both runs as written (observers/rotor_phase): the same history, the same spin angle.
+  const rubsim::rotor::RubHistory run = rubsim::rotor_phase_from_h5(output);
+  const rubsim::rotor::RubHistory twin = rubsim::rotor_phase_from_h5(args.twin);
+  auto first_contact = [](const rubsim::rotor::RubHistory& h) {
+    for (size_t k = 0; k < h.t.size(); ++k)
+      if (!h.la_N.empty() && h.la_N[k] > 0.0) return h.t[k];
+    return std::numeric_limits<double>::infinity();
+  };
+  double t_from = args.twin_from.value_or(
+      std::min(first_contact(run), first_contact(twin)));
+  if (!std::isfinite(t_from)) t_from = 0.0;
+  return rubsim::format_twin_comparison(rubsim::run_forces(run, t_from),
+                                        rubsim::run_forces(twin, t_from), args.twin);
 }
 
 /// `rubsim run`: read, build, simulate, summarise. Throws ScenarioError / InputError (exit 1) and
@@ -81,6 +115,13 @@ int run_command(const RunArgs& args) {
     std::ofstream probe(output, std::ios::app | std::ios::binary);
     if (!probe) throw InputError("cannot write the output file '" + output + "'");
   }
+  if (!args.twin.empty()) {  // refuse a twin that is not a rub run's result before the run
+    try {
+      (void)rubsim::rotor_phase_from_h5(args.twin);
+    } catch (const std::exception& e) {
+      throw InputError(std::string("--twin: ") + e.what());
+    }
+  }
   rubsim::Data data = rubsim::make_data(model);
   rubsim::RunOptions run;
   run.output_path = writes ? output : "";
@@ -90,11 +131,12 @@ int run_command(const RunArgs& args) {
   if (rub.active()) run.observer = rub.observer(run.observer);
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
   const std::string rub_summary = rub.finish(writes ? output : "");
+  const std::string twin = twin_lines(args, rub, writes ? output : "");
   if (!args.quiet) {
     std::string controllers;
     for (size_t c = 0; c < model.controllers.size(); ++c)
       controllers += model.controllers[c].controller->summary(*data.controllers[c].state);
-    std::cout << rubsim::format_summary(summary) << rub_summary << controllers
+    std::cout << rubsim::format_summary(summary) << rub_summary << controllers << twin
               << "output:                "
               << (writes ? output : "none (output_interval: 0)") << "\n";
   }
@@ -174,6 +216,8 @@ int main(int argc, char** argv) {
   rubsim::add_sweep_command(app, sweep_args);
   rubsim::RunUpArgs runup_args;
   rubsim::add_runup_command(app, runup_args);
+  rubsim::ScriptArgs script_args;
+  rubsim::add_script_commands(app, script_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -190,6 +234,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("modal")) return modal_command(modal_args);
     if (app.got_subcommand("sweep")) return rubsim::sweep_command(sweep_args);
     if (app.got_subcommand("runup")) return rubsim::runup_command(runup_args);
+    if (rubsim::script_command_given(script_args)) return rubsim::script_command(script_args);
   } catch (const rubsim::ScenarioError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const InputError& e) {

@@ -1,33 +1,53 @@
 #!/usr/bin/python3
 """Thesis-style figures from a rubsim result file (HDF5, docs/hdf5-layout.md), as PNG.
 
-    /usr/bin/python3 scripts/plot.py RESULT.h5 --what WHAT [--contact NAME]
-        [--body NAME --columns X,Y | --node-frame NAME] [--ring NAME] [--clearance C]
-        [--overlay OTHER.h5 --labels A,B] [--size W,H] -o OUT.png
+    /usr/bin/python3 scripts/plot.py RESULT.h5 --what WHAT[,WHAT...] [--contact NAME]
+        [--node N | --body NAME [--columns X,Y] | --node-frame NAME] [--ring NAME]
+        [--relative] [--clearance C] [--t-range A,B] [--versus time|speed]
+        [--overlay OTHER.h5 --labels A,B] [--title TEXT] [--size W,H] [--dpi D] -o OUT.png
 
-WHAT is one of
-  orbit       rotor orbit at the auxiliary bearing (relative to the ring when the ring's
-              body is known) with the clearance circle
+WHAT is one of (several, comma-separated, give one PNG with a panel each)
+  orbit       rotor orbit at the auxiliary bearing [mm] with the clearance circle: the rotor
+              centre in world coordinates, as the rig's displacement sensors beside the bearing
+              measure it [T Figs. 2.21, 4.2, 4.6, 4.16, 5.5], the circle of the clearance around
+              the ring centre at rest; --relative: relative to the ring centre (r_N of
+              [T Fig. 2.11]), where the circle is the contact boundary
   force       contact force la_N [N] over time (the average-force column La_N/dt, never the
-              impulse La_N)
-  deflection  deflection (radius of the orbit) over time: from the orbit positions, or
-              clearance - g_N when no positions are known
-  phase       phase angle of the rotor centre over time, unwrapped [rad] (thesis Fig. 2.22 b)
-  ring        ring orbit (absolute position of the ring body)
-  energy      observers/energy: every column over time
+              impulse La_N) [T Figs. 2.22 a, 4.1 a, 4.4, 4.7, 4.15 a, 5.4]; --versus speed: the
+              peak force of each revolution over the spin speed [rpm] [T Fig. 4.5]
+  deflection  rotor deflection [mm] over time, the radius of the orbit (world, or --relative),
+              with the clearance [T Figs. 4.1 b, 4.8, 4.15 b]; clearance - g_N when no
+              positions are known; --versus speed: the peak of each revolution over the speed
+  phase       phase angle of the rotor centre relative to the ring centre, unwrapped [rad]
+              (observers/rotor_phase, the rub state's psi) [T Figs. 2.22 b, 2.24 b]
+  ring        ring (auxiliary bearing) orbit [mm]: the ring centre in world coordinates
+              [T Figs. 4.3, 4.18 b]
+  rubstate    rub state per revolution (observers/rub_state): a strip coloured by the state
+              over bars of each revolution's peak contact force [N] (log scale), mean marked
+  campbell    Campbell diagram of a `rubsim modal` output (its HDF5 file or CSV table; drawn
+              by scripts/plot_campbell.py) [T Tables 3.1, 3.2]
+  energy      observers/energy: every column over time [J]
   solver      solver/data: contact-solver iterations over time
 
-Columns are found by their `Column Label` text, never by position. The contact is
-links/NAME (default: the first group under links/ whose data has g_N and la_N). The clearance
-comes from --clearance, else from the contact group's Description (radius1/radius2 or
-clearance), else from the scenario stored in the root attribute `rubsim model`. The orbit
-positions come from --body/--columns, --node-frame (frames/NAME/data, columns x, y), or the
-contact's frame1/frame2 bodies in the stored scenario (objects/<frame1> minus objects/<frame2>).
+Columns are found by their `Column Label` text, never by position. The contact is links/NAME
+(default: links/rub, else the first circle-in-circle contact, else the first link whose data has
+g_N and la_N). The clearance comes from --clearance, else the contact's Description
+(radius1/radius2 or clearance), the rub state's `clearance [m]` attribute, or the scenario stored
+in the root attribute `rubsim model`.
+
+The rotor centre at the bearing comes from --node-frame (frames/NAME/data, columns x, y), from
+--body NAME (--columns X,Y: indices or label text; default the x, y columns), from the contact's
+frame1 body in the stored scenario (a planar disk in a ring), or, for rub scenarios
+(`rub_scenario` in the stored scenario: a finite-element rotor `objects/rotor`, the linear body's
+q = (u_x, u_y, beta_x, beta_y, phi) per node), from the node N of the auxiliary-bearing disk:
+--node N, or found as the node whose (u_x, u_y) minus the rotor centre relative to the ring
+(observers/rotor_phase) is a point fixed on the ring body (objects/ring, objects/*/ring, or none
+for a fixed ring) at every row. The ring centre is then that point.
 
 With --overlay, a second file (e.g. the controlled run) is drawn over the first, with the
-legend texts from --labels (default: the file names). Errors (missing file, group or column)
-name the file and group and exit with status 1. Needs Debian's python3-matplotlib, python3-h5py
-and python3-numpy.
+legend texts from --labels (default: the file names). --t-range A,B keeps the rows with
+A <= t <= B. Errors (missing file, group or column) name the file and group and exit with status
+1. Needs Debian's python3-matplotlib, python3-h5py and python3-numpy.
 """
 import argparse
 import math
@@ -35,14 +55,30 @@ import os
 import re
 import sys
 
-import h5py
-import matplotlib
+try:
+    import h5py
+    import matplotlib
+    import numpy as np
+except ImportError as e:  # a clear message instead of a traceback (scripts/setup installs them)
+    print("%s: error: %s: python3 module '%s' missing (Debian packages python3-h5py, "
+          "python3-matplotlib, python3-numpy; scripts/setup installs them)"
+          % (os.path.basename(sys.argv[0]) or "plot.py", sys.executable, e.name), file=sys.stderr)
+    sys.exit(1)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.transforms as mtransforms  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
-WHATS = ("orbit", "force", "deflection", "phase", "ring", "energy", "solver")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_campbell  # noqa: E402
+
+WHATS = ("orbit", "force", "deflection", "phase", "ring", "rubstate", "campbell", "energy",
+         "solver")
+NODE_DOFS = 5          # q per FE node: u_x, u_y, beta_x, beta_y, phi (rotor/shaft.h)
+NODE_TOL = 1e-9        # [m] the ring point of the right node is fixed to round-off (~1e-16 m)
+STATE_COLOURS = ("#bdbdbd", "#fdae61", "#1a9641", "#d7191c", "#7b3294")  # codes 0..4
+COLOURS = ("C0", "C1", "C2", "C3")
 
 
 class PlotError(Exception):
@@ -70,6 +106,10 @@ def open_h5(path):
                             "`h5clear -s %s`" % (path, e, path))
 
 
+def labels_of(dataset):
+    return [text(x) for x in dataset.attrs["Column Label"]]
+
+
 class Series:
     """One element's `data` table: its rows and its column labels."""
 
@@ -86,12 +126,13 @@ class Series:
         if "Column Label" not in d.attrs:
             raise PlotError("%s: /%s/data has no 'Column Label' attribute"
                             % (self.file, self.group))
-        self.labels = [text(x) for x in d.attrs["Column Label"]]
+        self.labels = labels_of(d)
         self.data = np.asarray(d[()], dtype=float)
         if self.data.ndim != 2 or self.data.shape[1] != len(self.labels):
             raise PlotError("%s: /%s/data: %s columns but %d labels"
                             % (self.file, self.group, self.data.shape, len(self.labels)))
         self.description = text(g.attrs.get("Description", ""))
+        self.attrs = g.attrs
 
     def find(self, symbol, required=True):
         """Index of the column whose label is `symbol`, or starts with `symbol` and a space or
@@ -141,7 +182,8 @@ def available(f, parent):
 
 
 def find_contact(f, name=None):
-    """Group path of the contact: links/NAME, or the first link whose data has g_N and la_N."""
+    """Group path of the contact: links/NAME; by default links/rub, else the first
+    circle-in-circle contact, else the first link whose data has g_N and la_N."""
     if name:
         path = name if name.startswith("links/") else "links/" + name
         Series(f, path)  # raises the error naming file and group
@@ -150,9 +192,10 @@ def find_contact(f, name=None):
 
     def visit(path, obj):
         if isinstance(obj, h5py.Dataset) and path.endswith("/data") and "Column Label" in obj.attrs:
-            labels = [text(x) for x in obj.attrs["Column Label"]]
+            labels = labels_of(obj)
             if any(x.startswith("g_N") for x in labels) and any(x.startswith("la_N") for x in labels):
-                found.append("links/" + path[:-len("/data")])
+                group = "links/" + path[:-len("/data")]
+                found.append((group, text(f[group].attrs.get("Description", ""))))
 
     if "links" not in f:
         raise PlotError("%s: no group /links%s" % (f.filename, available(f, "")))
@@ -160,7 +203,26 @@ def find_contact(f, name=None):
     if not found:
         raise PlotError("%s: no contact under /links (no data with g_N and la_N columns)"
                         % f.filename)
-    return found[0]
+    for group, _ in found:
+        if group == "links/rub":
+            return group
+    for group, desc in found:
+        if desc.startswith("circle-in-circle"):
+            return group
+    return found[0][0]
+
+
+def stored_model(f):
+    """The scenario stored in the root attribute `rubsim model` as a dict (python3-yaml), or
+    None (no scenario, or no yaml module)."""
+    if "rubsim model" not in f.attrs:
+        return None
+    try:
+        import yaml
+        model = yaml.safe_load(text(f.attrs["rubsim model"]))
+        return model if isinstance(model, dict) else None
+    except Exception:  # noqa: BLE001 - no yaml module or a file it cannot read
+        return None
 
 
 def scenario_contact(f, contact):
@@ -168,20 +230,15 @@ def scenario_contact(f, contact):
     model`, or None."""
     if "rubsim model" not in f.attrs:
         return None
-    src = text(f.attrs["rubsim model"])
     name = contact.split("/")[-1]
-    try:
-        import yaml
-        model = yaml.safe_load(src)
-        for c in (model or {}).get("contacts", []) or []:
+    model = stored_model(f)
+    if model is not None:
+        for c in model.get("contacts", []) or []:
             if isinstance(c, dict) and str(c.get("name")) == name:
                 return c
         return None
-    except ImportError:
-        pass
-    except Exception:  # noqa: BLE001 - a scenario yaml cannot read: fall back to the regex
-        pass
     # Fallback without python3-yaml: the block from "name: NAME" to the next list entry.
+    src = text(f.attrs["rubsim model"])
     m = re.search(r"name:\s*['\"]?%s['\"]?\s*[,}\n](.*?)(?=\n\s*-\s|\Z)" % re.escape(name), src,
                   re.S)
     if not m:
@@ -200,21 +257,32 @@ def clearance_of(f, contact, given=None):
     """Radial clearance [m] of the contact, or None when it is not known."""
     if given is not None:
         return float(given)
-    desc = text(f[contact].attrs.get("Description", ""))
     num = r"([-+]?\d*\.?\d+(?:[eE][-+]?\d+)?)"
-    m = re.search(r"clearance\s*=\s*" + num, desc)
-    if m:
-        return float(m.group(1))
-    r1 = re.search(r"radius1\s*=\s*" + num, desc)
-    r2 = re.search(r"radius2\s*=\s*" + num, desc)
-    if r1 and r2:
-        return abs(float(r2.group(1)) - float(r1.group(1)))
-    entry = scenario_contact(f, contact)
+    if contact and contact in f:
+        desc = text(f[contact].attrs.get("Description", ""))
+        m = re.search(r"clearance\s*=\s*" + num, desc)
+        if m:
+            return float(m.group(1))
+        r1 = re.search(r"radius1\s*=\s*" + num, desc)
+        r2 = re.search(r"radius2\s*=\s*" + num, desc)
+        if r1 and r2:
+            return abs(float(r2.group(1)) - float(r1.group(1)))
+    if "observers/rub_state" in f and "clearance [m]" in f["observers/rub_state"].attrs:
+        try:
+            return float(text(f["observers/rub_state"].attrs["clearance [m]"]))
+        except ValueError:
+            pass
+    entry = scenario_contact(f, contact) if contact else None
     if entry:
         if "clearance" in entry:
             return float(entry["clearance"])
         if "radius1" in entry and "radius2" in entry:
             return abs(float(entry["radius2"]) - float(entry["radius1"]))
+    model = stored_model(f) or {}
+    rub = model.get("rub_scenario")
+    if isinstance(rub, dict):
+        ring = rub.get("ring") or {}
+        return float(ring.get("clearance", 0.3e-3))  # the documented default [T 3]
     return None
 
 
@@ -228,7 +296,7 @@ def xy_columns(s):
 
 
 def body_xy(f, body, columns=None):
-    """(t, x, y) of a body (objects/NAME) or a frame (frames/NAME)."""
+    """(t, x, y, unit) of a body (objects/NAME) or a frame (frames/NAME)."""
     group = body if "/" in body else "objects/" + body
     s = Series(f, group)
     if columns:
@@ -241,158 +309,541 @@ def body_xy(f, body, columns=None):
     return s.t, s.data[:, ix], s.data[:, iy], s.unit(ix)
 
 
+class Orbit:
+    """The rotor centre at the auxiliary bearing, each an (n, 2) array [m] or None:
+      t      time [s], shape (n,)
+      world  in world coordinates (the rotor's deflection r_r)
+      rel    relative to the ring centre (r_N)
+      ring   the ring centre in world coordinates
+    and `source`, a text saying where they came from."""
+
+    def __init__(self, t, world=None, rel=None, ring=None, source=""):
+        self.t, self.world, self.rel, self.ring, self.source = t, world, rel, ring, source
+
+    def pick(self, relative):
+        """(positions, what) of the orbit to draw: world unless `relative`, falling back to the
+        one that is known."""
+        if relative and self.rel is not None:
+            return self.rel, "relative to the ring centre"
+        if not relative and self.world is not None:
+            return self.world, "world coordinates"
+        if self.world is not None:
+            return self.world, "world coordinates"
+        return self.rel, "relative to the ring centre"
+
+
+def _ring_body(f, a):
+    """Group of the ring body: --ring, objects/ring, or objects/*/ring; None for none."""
+    if a is not None and getattr(a, "ring", None):
+        g = a.ring if "/" in a.ring else "objects/" + a.ring
+        Series(f, g)
+        return g
+    if "objects/ring" in f:
+        return "objects/ring"
+    if "objects" in f:
+        for name, obj in f["objects"].items():
+            if isinstance(obj, h5py.Group) and "ring" in obj and "data" in obj["ring"]:
+                return "objects/%s/ring" % name
+    return None
+
+
+def _ring_pose(f, group, rows):
+    """(p (n, 2), phi (n,)) of the ring body at `rows`: a planar body (x, y, phi) or a linear
+    body (q[0], q[1], q[2]); zeros for no body (a fixed ring)."""
+    if group is None:
+        return None, None
+    s = Series(f, group)
+    ix, iy, ip = s.find("x", False), s.find("y", False), s.find("phi", False)
+    if ix is None:
+        ix, iy, ip = s.find("q[0]", False), s.find("q[1]", False), s.find("q[2]", False)
+    if ix is None or iy is None:
+        raise PlotError("%s: /%s/data has neither x, y nor q[0], q[1] columns"
+                        % (s.file, s.group))
+    d = s.data[rows]
+    phi = d[:, ip] if ip is not None else np.zeros(len(d))
+    return d[:, [ix, iy]], phi
+
+
+def _ring_point_spread(c, p, phi):
+    """How far c (n, 2) is from being a point fixed on a body at (p, phi): the largest
+    deviation [m] of its body-frame coordinates from their mean."""
+    if p is None:
+        o = c
+    else:
+        d = c - p
+        cs, sn = np.cos(phi), np.sin(phi)
+        o = np.stack([cs * d[:, 0] + sn * d[:, 1], -sn * d[:, 0] + cs * d[:, 1]], axis=1)
+    return float(np.max(np.abs(o - o.mean(axis=0))))
+
+
+def _rotor_body(f, a):
+    """Group of the finite-element rotor: --body, the stored scenario's rotor name, or
+    objects/rotor (a linear body with q[i] columns)."""
+    model = stored_model(f) or {}
+    names = []
+    if a is not None and getattr(a, "body", None):
+        names.append(a.body)
+    rotor = model.get("rotor")
+    if isinstance(rotor, dict) and rotor.get("name"):
+        names.append(str(rotor["name"]))
+    names.append("rotor")
+    for n in names:
+        g = n if "/" in n else "objects/" + n
+        if g in f and "data" in f[g]:
+            return g
+    return None
+
+
+def rotor_node_orbit(f, a=None):
+    """Orbit of a finite-element rotor rubbing in a ring: observers/rotor_phase gives the
+    rotor centre relative to the ring centre; the node (--node, or found, see the module text)
+    gives it in world coordinates. Raises PlotError when neither is there."""
+    if "observers/rotor_phase" not in f:
+        raise PlotError("%s: no group /observers/rotor_phase (not a run with a rotor-ring rub "
+                        "contact?)%s" % (f.filename, available(f, "observers")))
+    ph = Series(f, "observers/rotor_phase")
+    t = ph.t
+    rel = ph.data[:, [ph.find("x"), ph.find("y")]]
+    group = _rotor_body(f, a)
+    node = getattr(a, "node", None) if a is not None else None
+    if group is None:
+        if node is not None:
+            raise PlotError("%s: --node %d: no rotor body under /objects%s"
+                            % (f.filename, node, available(f, "objects")))
+        return Orbit(t, rel=rel, source="observers/rotor_phase")
+    d = f[group]["data"]
+    labels = labels_of(d)
+    nq = sum(1 for x in labels if x.startswith("q["))
+    if nq < NODE_DOFS or labels[1] != "q[0] [-]":
+        return Orbit(t, rel=rel, source="observers/rotor_phase")
+    if d.shape[0] != len(t):
+        raise PlotError("%s: /%s has %d rows, /observers/rotor_phase %d"
+                        % (f.filename, group, d.shape[0], len(t)))
+    ring_group = _ring_body(f, a)
+    if node is None:
+        # Find the node: its (u_x, u_y) minus rel is a point fixed on the ring body.
+        step = max(1, len(t) // 2000)
+        rows = slice(0, len(t), step)
+        q = np.asarray(d[rows, 1:1 + nq], dtype=float)
+        p, phi = _ring_pose(f, ring_group, rows)
+        spread = [_ring_point_spread(q[:, NODE_DOFS * k:NODE_DOFS * k + 2] - rel[rows], p, phi)
+                  for k in range(nq // NODE_DOFS)]
+        node = int(np.argmin(spread))
+        if spread[node] > NODE_TOL:
+            raise PlotError("%s: cannot tell which node of /%s is at the rub contact (best node "
+                            "%d misses by %.3g m); give --node N" % (f.filename, group, node,
+                                                                    spread[node]))
+    if node < 0 or NODE_DOFS * node + 2 > nq:
+        raise PlotError("%s: --node %d: /%s has %d nodes" % (f.filename, node, group,
+                                                             nq // NODE_DOFS))
+    cols = [1 + NODE_DOFS * node, 2 + NODE_DOFS * node]
+    world = np.asarray(d[:, cols[0]:cols[1] + 1], dtype=float)
+    return Orbit(t, world=world, rel=rel, ring=world - rel,
+                 source="%s node %d (u_x, u_y)" % (group.split("/")[-1], node))
+
+
 def orbit_of(f, contact, a):
-    """(t, x, y, unit, what) of the rotor centre at the contact, relative to the ring when the
-    ring's body is known."""
+    """The Orbit of the rotor centre at the contact (see Orbit)."""
+    a = with_defaults(a)
     if a.node_frame:
-        t, x, y, u = body_xy(f, "frames/" + a.node_frame, a.columns)
-        return t, x, y, u, "frame " + a.node_frame
-    entry = scenario_contact(f, contact) or {}
-    rotor = a.body or entry.get("frame1")
-    if not rotor:
-        raise PlotError("%s: the rotor position at /%s is not known (no scenario in the file); "
-                        "give --body NAME --columns X,Y or --node-frame NAME"
-                        % (f.filename, contact))
-    t, x, y, u = body_xy(f, str(rotor), a.columns)
-    ring = a.ring or (None if a.body else entry.get("frame2"))
-    what = str(rotor)
-    if ring and ("objects/" + str(ring)) in f:
-        tr, xr, yr, _ = body_xy(f, str(ring))
-        if len(tr) == len(t):
-            x, y, what = x - xr, y - yr, "%s relative to %s" % (rotor, ring)
-    return t, x, y, u, what
+        t, x, y, _ = body_xy(f, "frames/" + a.node_frame, a.columns)
+        return _with_ring(f, a, Orbit(t, world=np.stack([x, y], 1),
+                                      source="frame " + a.node_frame))
+    if a.body and a.node is None and (a.columns or _has_xy(f, a.body)):
+        t, x, y, _ = body_xy(f, a.body, a.columns)
+        return _with_ring(f, a, Orbit(t, world=np.stack([x, y], 1), source=a.body))
+    entry = (scenario_contact(f, contact) if contact else None) or {}
+    rotor, ring = entry.get("frame1"), entry.get("frame2")
+    if rotor and _has_xy(f, str(rotor)):
+        t, x, y, _ = body_xy(f, str(rotor))
+        o = Orbit(t, world=np.stack([x, y], 1), source=str(rotor))
+        ring = a.ring or ring
+        if ring and _has_xy(f, str(ring)):
+            tr, xr, yr, _ = body_xy(f, str(ring))
+            if len(tr) == len(t):
+                o.ring = np.stack([xr, yr], 1)
+                o.rel = o.world - o.ring
+                o.source = "%s in %s" % (rotor, ring)
+        return o
+    if "observers/rotor_phase" in f:
+        return rotor_node_orbit(f, a)
+    raise PlotError("%s: the rotor position at /%s is not known (no observers/rotor_phase, no "
+                    "scenario contact in the file); give --body NAME --columns X,Y or "
+                    "--node-frame NAME" % (f.filename, contact))
 
 
-def ring_of(f, contact, a):
-    entry = scenario_contact(f, contact) or {}
-    ring = a.ring or entry.get("frame2") or ("ring" if "objects/ring" in f else None)
-    if not ring:
-        raise PlotError("%s: the ring body is not known; give --ring NAME" % f.filename)
-    t, x, y, u = body_xy(f, str(ring))
-    return t, x, y, u, str(ring)
+def _has_xy(f, body):
+    g = body if "/" in body else "objects/" + body
+    if g not in f or "data" not in f[g]:
+        return False
+    labels = labels_of(f[g]["data"])
+    return any(x.split(" ")[0] == "x" for x in labels) and any(x.split(" ")[0] == "y"
+                                                               for x in labels)
+
+
+def _with_ring(f, a, o):
+    if a.ring:
+        tr, xr, yr, _ = body_xy(f, a.ring)
+        if len(tr) == len(o.t):
+            o.ring = np.stack([xr, yr], 1)
+            o.rel = o.world - o.ring
+    return o
+
+
+OPTIONS = {"contact": None, "node": None, "body": None, "columns": None, "node_frame": None,
+           "ring": None, "relative": False, "clearance": None, "t_range": None}
+
+
+def with_defaults(a):
+    """`a` (an argparse namespace of plot.py or compare.py) with every option that the
+    readers above use (OPTIONS: None or False where missing)."""
+    ns = argparse.Namespace(**OPTIONS)
+    ns.__dict__.update(vars(a) if a is not None else {})
+    return ns
+
+
+def t_mask(t, a):
+    """Rows inside --t-range."""
+    if getattr(a, "t_range", None) is None:
+        return np.ones(len(t), dtype=bool)
+    lo, hi = a.t_range
+    return (t >= lo) & (t <= hi)
+
+
+def rub_states(f):
+    """(table (n, 9) of observers/rub_state, state names) of a result file."""
+    s = Series(f, "observers/rub_state")
+    names = [text(x) for x in np.atleast_1d(s.attrs.get("State Names", []))]
+    if not names:
+        names = ["no contact", "partial rub", "synchronous full annular rub", "backward whirl",
+                 "unclassified"]
+    return s, names
+
+
+def controller_on(f):
+    """(time [s], name) of the first row where a controller's `active` column is set, or
+    None: the controller's activation (controllers/<name>/data)."""
+    if "controllers" not in f:
+        return None
+    best = None
+    for name, g in f["controllers"].items():
+        if not isinstance(g, h5py.Group) or "data" not in g:
+            continue
+        s = Series(f, "controllers/" + name)
+        i = s.find("active", required=False)
+        if i is None:
+            continue
+        on = np.flatnonzero(s.data[:, i] > 0.5)
+        if len(on) and (best is None or s.t[on[0]] < best[0]):
+            best = (float(s.t[on[0]]), name)
+    return best
 
 
 # ---------------------------------------------------------------------------------------------
-# Figures
+# Figures: one function per WHAT, each drawing file k (0: the file, 1: the overlay) into ax.
 
-SCALE = {"m": (1e3, "mm"), "rad": (1.0, "rad")}
+def title(ax, main, detail):
+    ax.set_title("%s\n(%s)" % (main, detail), fontsize=9)
 
 
-def draw(ax, what, f, a, label, style):
-    if what in ("orbit", "deflection", "phase", "ring"):
-        if what == "ring":
-            try:
-                contact = find_contact(f, a.contact)
-            except PlotError:
-                if a.contact:
-                    raise
-                contact = ""
-            t, x, y, u, src = ring_of(f, contact, a)
-        else:
-            contact = find_contact(f, a.contact)
-        if what == "deflection":
-            try:
-                t, x, y, u, src = orbit_of(f, contact, a)
-                r = np.hypot(x, y)
-            except PlotError:
-                c = clearance_of(f, contact, a.clearance)
-                if c is None:
-                    raise
-                s = Series(f, contact)
-                t, r, u, src = s.t, c - s.col("g_N"), "m", "clearance - g_N of " + contact
-            k, unit = SCALE.get(u, (1.0, u))
-            ax.plot(t, k * r, style, lw=0.9, label=label)
-            if a.clearance_line is not False:
-                c = clearance_of(f, contact, a.clearance)
-                if c is not None and u == "m" and not a.overlay_drawn:
-                    ax.axhline(k * c, color="k", ls=":", lw=0.8, label="clearance")
-            ax.set_xlabel("time t [s]")
-            ax.set_ylabel("deflection r [%s]" % unit)
-            ax.set_title("Rotor deflection (%s)" % src)
-            return
-        if what != "ring":
-            t, x, y, u, src = orbit_of(f, contact, a)
-        k, unit = SCALE.get(u, (1.0, u))
-        if what == "phase":
-            ph = np.unwrap(np.arctan2(y, x))
-            ax.plot(t, ph, style, lw=0.9, label=label)
-            ax.set_xlabel("time t [s]")
-            ax.set_ylabel("phase angle of the rotor centre [rad]")
-            ax.set_title("Phase angle (%s)" % src)
-            return
-        ax.plot(k * x, k * y, style, lw=0.7, label=label)
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.set_xlabel("x [%s]" % unit)
-        ax.set_ylabel("y [%s]" % unit)
-        if what == "orbit":
-            c = clearance_of(f, contact, a.clearance)
-            if c is not None and u == "m" and not a.overlay_drawn:
-                phi = np.linspace(0, 2 * math.pi, 361)
-                ax.plot(k * c * np.cos(phi), k * c * np.sin(phi), "k--", lw=1.0,
-                        label="clearance %.3g mm" % (1e3 * c))
-            ax.set_title("Orbit at the auxiliary bearing (%s)" % src)
-        else:
-            ax.set_title("Ring orbit (%s)" % src)
-        return
-    if what == "force":
-        contact = find_contact(f, a.contact)
+def _mm(v):
+    return 1e3 * v
+
+
+def draw_orbit(ax, f, a, label, k):
+    contact = find_contact(f, a.contact) if "links" in f else None
+    o = orbit_of(f, contact, a)
+    xy, frame = o.pick(a.relative)
+    m = t_mask(o.t, a)
+    ax.plot(_mm(xy[m, 0]), _mm(xy[m, 1]), "-", color=COLOURS[k], lw=0.6, label=label)
+    c = clearance_of(f, contact, a.clearance)
+    if c is not None and k == 0:
+        centre = np.zeros(2)
+        if frame.startswith("world") and o.ring is not None:
+            centre = o.ring[0]  # the ring at rest, t0
+        phi = np.linspace(0, 2 * math.pi, 361)
+        ax.plot(_mm(centre[0] + c * np.cos(phi)), _mm(centre[1] + c * np.sin(phi)), "k--",
+                lw=1.0, label="clearance %.3g mm%s" % (1e3 * c, "" if frame.startswith("rel")
+                                                      else " (ring at rest)"))
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    title(ax, "Rotor orbit at the auxiliary bearing", "%s, %s" % (o.source, frame))
+
+
+def draw_ring(ax, f, a, label, k):
+    contact = find_contact(f, a.contact) if "links" in f else None
+    xy, src = None, None
+    try:
+        o = orbit_of(f, contact, a)
+        if o.ring is not None:
+            xy, t, src = o.ring, o.t, "ring centre"
+    except PlotError:
+        if a.ring:
+            raise
+    if xy is None:
+        group = _ring_body(f, a)
+        if group is None:
+            raise PlotError("%s: the ring body is not known; give --ring NAME%s"
+                            % (f.filename, available(f, "objects")))
+        s = Series(f, group)
+        ix, iy = s.find("x", False), s.find("y", False)
+        if ix is None:
+            ix, iy = s.find("q[0]"), s.find("q[1]")
+        xy, t, src = s.data[:, [ix, iy]], s.t, group.split("/", 1)[1]
+    m = t_mask(t, a)
+    ax.plot(_mm(xy[m, 0]), _mm(xy[m, 1]), "-", color=COLOURS[k], lw=0.6, label=label)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    title(ax, "Orbit of the auxiliary bearing", "%s, world coordinates" % src)
+
+
+def draw_deflection(ax, f, a, label, k):
+    contact = find_contact(f, a.contact)
+    c = clearance_of(f, contact, a.clearance)
+    try:
+        o = orbit_of(f, contact, a)
+        xy, frame = o.pick(a.relative)
+        t, r, src = o.t, np.hypot(xy[:, 0], xy[:, 1]), "|r|, %s, %s" % (o.source, frame)
+    except PlotError:
+        if c is None:
+            raise
         s = Series(f, contact)
-        i = s.find("la_N")
-        if s.unit(i) != "N":
-            raise PlotError("%s: /%s/data column '%s' is not a force in [N]"
-                            % (s.file, s.group, s.labels[i]))
-        ax.plot(s.t, s.data[:, i], style, lw=0.8, label=label)
-        ax.set_xlabel("time t [s]")
-        ax.set_ylabel("contact force la_N (average force La_N/dt) [N]")
-        ax.set_title("Contact force (%s)" % contact)
+        t, r, src = s.t, c - s.col("g_N"), "clearance - g_N of " + contact
+    if c is not None and k == 0:
+        ax.axhline(_mm(c), color="k", ls=":", lw=0.9, label="clearance %.3g mm" % (1e3 * c))
+    if a.versus == "speed":
+        s, _ = rub_states(f)
+        rpm = revolution_rpm(f, s)
+        peak = [np.max(r[(t >= t0) & (t < t1)], initial=0.0) for t0, t1 in zip(s.t, s.col("t_end"))]
+        ax.plot(rpm, _mm(np.array(peak)), "o", color=COLOURS[k], ms=3,
+                label=(label + ": " if label else "") + "peak per revolution")
+        ax.set_xlabel("spin speed (mean over the revolution) [rpm]")
+        ax.set_ylabel("peak rotor deflection per revolution [mm]")
+        title(ax, "Rotor deflection over the speed", src)
         return
-    if what == "energy":
-        s = Series(f, "observers/energy")
-        for i in range(1, len(s.labels)):
-            ax.plot(s.t, s.data[:, i], style, lw=0.9,
-                    label=(label + ": " if label else "") + s.labels[i])
-        ax.set_xlabel("time t [s]")
-        ax.set_ylabel("energy [J]")
-        ax.set_title("Mechanical energy")
+    m = t_mask(t, a)
+    ax.plot(t[m], _mm(r[m]), "-", color=COLOURS[k], lw=0.8, label=label)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("rotor deflection [mm]")
+    title(ax, "Rotor deflection at the auxiliary bearing", src)
+
+
+def draw_phase(ax, f, a, label, k):
+    if "observers/rotor_phase" in f:
+        s = Series(f, "observers/rotor_phase")
+        t, ph, src = s.t, s.col("psi unwrapped"), "observers/rotor_phase"
+    else:
+        contact = find_contact(f, a.contact)
+        o = orbit_of(f, contact, a)
+        xy, frame = o.pick(True)
+        t, ph, src = o.t, np.unwrap(np.arctan2(xy[:, 1], xy[:, 0])), "%s, %s" % (o.source, frame)
+    m = t_mask(t, a)
+    ax.plot(t[m], ph[m], "-", color=COLOURS[k], lw=0.9, label=label)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("phase angle psi of the rotor centre [rad]")
+    title(ax, "Phase angle of the rotor centre", "relative to the ring centre, %s" % src)
+
+
+def revolution_rpm(f, s):
+    """Mean spin speed [rpm] of each revolution of observers/rub_state (table s): the mean of
+    d gamma / dt (observers/rotor_phase) over its rows, else one turn over its duration."""
+    t0, t1 = s.t, s.col("t_end")
+    if "observers/rotor_phase" not in f:
+        return 60.0 / (t1 - t0)
+    ph = Series(f, "observers/rotor_phase")
+    omega = np.gradient(ph.col("gamma"), ph.t)
+    out = []
+    for a_, b_ in zip(t0, t1):
+        m = (ph.t >= a_) & (ph.t < b_)
+        out.append(np.mean(omega[m]) * 30.0 / math.pi if m.any() else 60.0 / (b_ - a_))
+    return np.array(out)
+
+
+def draw_force(ax, f, a, label, k):
+    contact = find_contact(f, a.contact)
+    if a.versus == "speed":
+        s, _ = rub_states(f)
+        rpm = revolution_rpm(f, s)
+        ax.plot(rpm, s.col("peak force la_N"), "o", color=COLOURS[k], ms=3,
+                label=(label + ": " if label else "") + "peak per revolution")
+        ax.set_xlabel("spin speed (mean over the revolution) [rpm]")
+        ax.set_ylabel("peak contact force la_N per revolution [N]")
+        title(ax, "Contact force over the speed", "%s, observers/rub_state" % contact)
         return
-    if what == "solver":
-        s = Series(f, "solver")
-        ax.plot(s.t, s.col("iterations"), style, lw=0.8,
-                label=(label + ": " if label else "") + "iterations (last step)")
-        j = s.find("max iterations since last row", required=False)
-        if j is not None:
-            ax.plot(s.t, s.data[:, j], style, lw=0.6, alpha=0.6,
-                    label=(label + ": " if label else "") + "max since last row")
-        ax.set_xlabel("time t [s]")
-        ax.set_ylabel("solver iterations [-]")
-        ax.set_title("Contact solver")
-        return
-    raise PlotError("unknown --what %s" % what)
+    s = Series(f, contact)
+    i = s.find("la_N")
+    if s.unit(i) != "N":
+        raise PlotError("%s: /%s/data column '%s' is not a force in [N]"
+                        % (s.file, s.group, s.labels[i]))
+    m = t_mask(s.t, a)
+    ax.plot(s.t[m], s.data[m, i], "-", color=COLOURS[k], lw=0.7, label=label)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("contact force la_N (La_N/dt) [N]")
+    title(ax, "Contact force", "%s, average force over the step" % contact)
+
+
+def draw_rubstate(ax, f, a, label, k):
+    s, names = rub_states(f)
+    t0, t1 = s.t, s.col("t_end")
+    state = s.col("state").astype(int)
+    peak, mean = s.col("peak force la_N"), s.col("mean force la_N")
+    m = t_mask(t0, a) & t_mask(t1, a)
+    n = a.n_files
+    floor = 1.0  # [N] bottom of the log axis: revolutions without contact reach it
+    # Bars: file k takes the k-th of n equal parts of each revolution.
+    for ts, te, st, pk, mn in zip(t0[m], t1[m], state[m], peak[m], mean[m]):
+        w = (te - ts) / n
+        x = ts + k * w
+        colour = STATE_COLOURS[st % len(STATE_COLOURS)]
+        ax.add_patch(Rectangle((x, floor), 0.92 * w, max(pk, floor) - floor, facecolor=colour,
+                               edgecolor="k" if k else "none", lw=0.4, hatch="//" if k else None))
+        if mn > floor:
+            ax.plot([x, x + 0.92 * w], [mn, mn], "k-", lw=1.0)
+    # The strip: one band per file at the top of the axes, coloured by the state.
+    trans = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+    band = 0.06
+    y0 = 1.0 - band * (k + 1)
+    for ts, te, st in zip(t0[m], t1[m], state[m]):
+        ax.add_patch(Rectangle((ts, y0), te - ts, band * 0.9, transform=trans,
+                               facecolor=STATE_COLOURS[st % len(STATE_COLOURS)], edgecolor="w",
+                               lw=0.5, hatch="//" if k else None))
+    if label:
+        ax.text(0.005, y0 + band * 0.45, label, transform=ax.transAxes, fontsize=7,
+                va="center")
+    ax.set_yscale("log")
+    # Data up to (1 - n bands - a margin) of the height; the strips above.
+    top = max(getattr(ax, "_rub_top", 10.0), float(np.max(peak[m])) if m.any() else 10.0)
+    ax._rub_top = top
+    share = 1.0 - band * n - 0.04
+    ax.set_ylim(floor, floor * (top / floor) ** (1.0 / share))
+    lo = float(np.min(t0[m])) if m.any() else 0.0
+    hi = float(np.max(t1[m])) if m.any() else 1.0
+    if k:
+        lo, hi = min(lo, ax.get_xlim()[0]), max(hi, ax.get_xlim()[1])
+    ax.set_xlim(lo, hi)
+    ax.set_xlabel("time t (revolutions of the spin) [s]")
+    ax.set_ylabel("peak contact force per revolution [N]")
+    title(ax, "Rub state per revolution", "bars: peak force, lines: mean force")
+    if k == a.n_files - 1:
+        handles = [Patch(facecolor=c, label=nm) for c, nm in zip(STATE_COLOURS, names)]
+        if n > 1:
+            handles.append(Patch(facecolor="w", edgecolor="k", hatch="//",
+                                 label="hatched: %s" % (label or "overlay")))
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
+        ax._own_legend = True
+
+
+def draw_campbell(ax, path, a, label, k):
+    try:
+        data = plot_campbell.read_campbell(path)
+    except plot_campbell.CampbellError as e:
+        raise PlotError(str(e))
+    plot_campbell.draw_campbell(ax, data, label=label if a.n_files > 1 else None,
+                                linewidth=1.2 if k == 0 else 0.9, annotate=(k == 0))
+
+
+def draw_energy(ax, f, a, label, k):
+    s = Series(f, "observers/energy")
+    m = t_mask(s.t, a)
+    for i in range(1, len(s.labels)):
+        ax.plot(s.t[m], s.data[m, i], "-" if k == 0 else "--", lw=0.9,
+                label=(label + ": " if label else "") + s.labels[i])
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("energy [J]")
+    title(ax, "Mechanical energy", "observers/energy")
+
+
+def draw_solver(ax, f, a, label, k):
+    s = Series(f, "solver")
+    m = t_mask(s.t, a)
+    ax.plot(s.t[m], s.col("iterations")[m], "-", color=COLOURS[k], lw=0.8,
+            label=(label + ": " if label else "") + "iterations (last step)")
+    j = s.find("max iterations since last row", required=False)
+    if j is not None:
+        ax.plot(s.t[m], s.data[m, j], "-", color=COLOURS[k], lw=0.6, alpha=0.5,
+                label=(label + ": " if label else "") + "max since last row")
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("solver iterations [-]")
+    title(ax, "Contact solver", "solver/data")
+
+
+DRAW = {"orbit": draw_orbit, "force": draw_force, "deflection": draw_deflection,
+        "phase": draw_phase, "ring": draw_ring, "rubstate": draw_rubstate,
+        "energy": draw_energy, "solver": draw_solver}
+
+
+def palette_png(path, colors):
+    """Rewrites the PNG with a palette of `colors` colours (python3-pil, a dependency of
+    python3-matplotlib): the same pixel size, a third of the bytes for line plots."""
+    from PIL import Image
+    with Image.open(path) as im:
+        q = im.convert("RGB").quantize(colors=min(256, colors), method=Image.Quantize.FASTOCTREE)
+    q.save(path, optimize=True)
+
+
+def grid(n):
+    """(rows, columns) of the panels for n figures."""
+    return {1: (1, 1), 2: (1, 2), 3: (1, 3), 4: (2, 2)}.get(n, ((n + 2) // 3, 3))
+
+
+def parse_whats(text_):
+    whats = [w.strip() for w in text_.split(",") if w.strip()]
+    bad = [w for w in whats if w not in WHATS]
+    if not whats or bad:
+        raise argparse.ArgumentTypeError("unknown figure %s (choose from %s)"
+                                         % (", ".join(bad) or "''", ", ".join(WHATS)))
+    return whats
+
+
+def parse_range(text_):
+    try:
+        lo, hi = (float(v) for v in text_.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError("--t-range takes A,B in seconds (got '%s')" % text_)
+    if hi <= lo:
+        raise argparse.ArgumentTypeError("--t-range A,B needs A < B (got '%s')" % text_)
+    return lo, hi
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("h5", help="rubsim result file (HDF5)")
-    p.add_argument("--what", required=True, choices=WHATS)
-    p.add_argument("--contact", help="contact name (links/NAME); default: the first contact")
+    p.add_argument("h5", help="rubsim result file (HDF5); for campbell the output of rubsim modal")
+    p.add_argument("--what", required=True, type=parse_whats,
+                   help="figure(s), comma-separated: " + ", ".join(WHATS))
+    p.add_argument("--contact", help="contact name (links/NAME); default: links/rub or the first "
+                                     "circle-in-circle contact")
+    p.add_argument("--node", type=int, help="rotor FE node at the auxiliary bearing (rub scenarios; "
+                                            "default: found)")
     p.add_argument("--body", help="rotor body for the orbit (objects/NAME)")
     p.add_argument("--columns", help="X,Y columns of --body: indices or label text")
     p.add_argument("--node-frame", help="rotor node frame for the orbit (frames/NAME/data)")
     p.add_argument("--ring", help="ring body (objects/NAME): orbit relative to it, ring orbit")
+    p.add_argument("--relative", action="store_true",
+                   help="orbit and deflection relative to the ring centre (default: world)")
     p.add_argument("--clearance", type=float, help="radial clearance [m]")
+    p.add_argument("--t-range", type=parse_range, help="A,B: only rows with A <= t <= B [s]")
+    p.add_argument("--versus", choices=("time", "speed"), default="time",
+                   help="force and deflection over time (default) or their peak per revolution "
+                        "over the spin speed")
     p.add_argument("--overlay", help="second result file drawn over the first")
     p.add_argument("--labels", help="legend texts A,B for the file and the overlay")
+    p.add_argument("--title", help="title over the whole figure")
     p.add_argument("--size", default="1000,700", help="image size W,H in pixels (default 1000,700)")
     p.add_argument("--dpi", type=int, default=100)
+    p.add_argument("--colors", type=int, default=0,
+                   help="N > 0: store the PNG with a palette of N colours (smaller files)")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     a = p.parse_args(argv)
-    a.clearance_line = True
-    a.overlay_drawn = False
     try:
         w, h = (int(v) for v in a.size.split(","))
+        if w < 50 or h < 50:
+            raise ValueError
     except ValueError:
-        p.error("--size takes W,H in pixels")
+        p.error("--size takes W,H in pixels (at least 50 each)")
     files = [a.h5] + ([a.overlay] if a.overlay else [])
+    a.n_files = len(files)
     if a.labels:
         labels = a.labels.split(",")
         if len(labels) != len(files):
@@ -400,18 +851,30 @@ def main(argv=None):
     else:
         labels = [os.path.basename(x) for x in files] if a.overlay else [None]
     try:
+        if "campbell" in a.what and len(a.what) > 1:
+            raise PlotError("campbell reads the output of `rubsim modal`: draw it alone")
         fig = plt.figure(figsize=(w / a.dpi, h / a.dpi), dpi=a.dpi)
-        ax = fig.add_subplot(1, 1, 1)
-        for k, (path, label) in enumerate(zip(files, labels)):
-            with open_h5(path) as f:
-                a.overlay_drawn = k > 0
-                draw(ax, a.what, f, a, label, "-" if k == 0 else "--")
-        ax.grid(True, lw=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="best", fontsize=8)
-        fig.tight_layout()
+        rows, cols = grid(len(a.what))
+        for n, what in enumerate(a.what):
+            ax = fig.add_subplot(rows, cols, n + 1)
+            for k, (path, label) in enumerate(zip(files, labels)):
+                if what == "campbell":
+                    draw_campbell(ax, path, a, label, k)
+                    continue
+                with open_h5(path) as f:
+                    DRAW[what](ax, f, a, label, k)
+            ax.grid(True, lw=0.3)
+            if not getattr(ax, "_own_legend", False) and ax.get_legend_handles_labels()[0]:
+                ax.legend(loc="best", fontsize=7)
+        if a.title:
+            fig.suptitle(a.title, fontsize=11)
+            fig.tight_layout(rect=(0, 0, 1, 0.96))
+        else:
+            fig.tight_layout()
         fig.savefig(a.output, dpi=a.dpi)  # no bbox_inches: the image is exactly W x H
         plt.close(fig)
+        if a.colors > 0:
+            palette_png(a.output, a.colors)
     except PlotError as e:
         print("plot.py: error: %s" % e, file=sys.stderr)
         return 1

@@ -49,3 +49,16 @@ add_test(NAME app_plot_regime_map
                  ${CMAKE_CURRENT_BINARY_DIR}/regime_map_png)
 set_tests_properties(app_plot_regime_map PROPERTIES
                      FIXTURES_REQUIRED example_sweep_disk_in_ring TIMEOUT 300 LABELS scripts)
+
+# `rubsim plot` and `rubsim compare` (app/script_commands.h) on the short rub runs and the modal
+# file of tests/scripts (fixture scripts_rub): the same PNGs and tables as the scripts, the
+# arguments passed through, a missing interpreter or module reported (exit 1).
+add_test(NAME app_script_commands
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_script_commands.py
+                 $<TARGET_FILE:rubsim> ${PROJECT_SOURCE_DIR}/scripts
+                 ${CMAKE_BINARY_DIR}/tests/scripts/rub_u.h5
+                 ${CMAKE_BINARY_DIR}/tests/scripts/rub_c.h5
+                 ${CMAKE_BINARY_DIR}/tests/scripts/rig12_modal.h5
+                 ${CMAKE_CURRENT_BINARY_DIR}/script_commands_out)
+set_tests_properties(app_script_commands PROPERTIES
+                     FIXTURES_REQUIRED scripts_rub TIMEOUT 600 LABELS scripts)

@@ -14,21 +14,13 @@ import contextlib
 import io
 import os
 import shutil
-import struct
-import subprocess
 import sys
 
-missing = []
-for module, package in (("numpy", "python3-numpy"), ("h5py", "python3-h5py"),
-                        ("matplotlib", "python3-matplotlib")):
-    try:
-        __import__(module)
-    except ImportError as e:
-        missing.append("%s (Debian package %s): %s" % (module, package, e))
-if missing:
-    print("FAIL: %s cannot import %s. Install them with scripts/setup."
-          % (sys.executable, "; ".join(missing)), file=sys.stderr)
-    sys.exit(1)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import check_helpers as h  # noqa: E402
+from check_helpers import check, check_png  # noqa: E402
+
+h.require_modules()
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
@@ -37,30 +29,10 @@ sys.path.insert(0, sys.argv[1])
 import plot_regime_map  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-failures = []
-
-
-def check(cond, what):
-    print("%s: %s" % ("ok  " if cond else "FAIL", what))
-    if not cond:
-        failures.append(what)
-    return cond
-
-
-def png_size(path):
-    with open(path, "rb") as fh:
-        head = fh.read(24)
-    if len(head) < 24 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
-        return None
-    return struct.unpack(">II", head[16:24])
-
 
 def run_process(*args):
     """The script as a program (once: the command line itself)."""
-    p = subprocess.run(["/usr/bin/python3", os.path.join(scripts, "plot_regime_map.py")] +
-                       [str(x) for x in args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       universal_newlines=True)
-    return p.returncode, p.stdout, p.stderr
+    return h.run([h.PYTHON, os.path.join(scripts, "plot_regime_map.py")] + list(args))
 
 
 def run(*args):
@@ -73,12 +45,6 @@ def run(*args):
             rc = e.code
     plt.close("all")
     return rc, "", err.getvalue()
-
-
-def check_png(path, size, what):
-    if check(os.path.isfile(path) and os.path.getsize(path) > 0, "%s: %s exists, non-empty" % (what, path)):
-        got = png_size(path)
-        check(got == size, "%s: PNG is %s pixels (expected %s)" % (what, got, size))
 
 
 scripts, summary, out = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -125,7 +91,4 @@ rc, _, err = run(three, "--fix", "t_end=0.4", "-o", os.path.join(out, "map_fixed
 check(rc == 0, "--fix t_end=0.4 exits 0 (%s)" % err.strip())
 check_png(os.path.join(out, "map_fixed.png"), (1200, 500), "--fix")
 
-if failures:
-    print("%d check(s) failed" % len(failures), file=sys.stderr)
-    sys.exit(1)
-print("all checks passed")
+sys.exit(h.finish())

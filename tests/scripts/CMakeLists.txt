@@ -1,6 +1,10 @@
-# tests of scripts/plot.py and scripts/compare.py (issue 6): real short runs of the disk-in-ring
-# scenario, then the Python test on their HDF5 files. Runs with Debian's /usr/bin/python3; if
-# python3-h5py, python3-matplotlib or python3-numpy is missing the test FAILS (scripts/setup).
+# tests of scripts/plot.py, scripts/compare.py and scripts/plot_campbell.py (issue 6): real short
+# runs of the disk-in-ring scenario and of the 12 mm rig's rub scenario (uncontrolled and on the
+# active auxiliary bearing, to 1.2 s: the load at 1.0 s), `rubsim modal` of the 12 mm rig, then
+# the Python test on their files. Runs with Debian's /usr/bin/python3; if python3-h5py,
+# python3-matplotlib or python3-numpy is missing the test FAILS (scripts/setup). The rub runs
+# and the modal file are also the inputs of tests/app's app_script_commands (fixture
+# scripts_rub).
 set(scripts_out ${CMAKE_CURRENT_BINARY_DIR})
 
 # A: the example as it is; B: the same scenario at half the time step (a second, different run).
@@ -13,9 +17,23 @@ add_test(NAME scripts_run_ring_b
 set_tests_properties(scripts_run_ring_a scripts_run_ring_b PROPERTIES
                      FIXTURES_SETUP scripts_ring TIMEOUT 120 LABELS scripts)
 
+# The rub scenarios, short: 0.2 s after the load (about 6 s for the controlled run at dt 2e-5 s).
+add_test(NAME scripts_run_rub_uncontrolled
+         COMMAND rubsim run ${PROJECT_SOURCE_DIR}/examples/rig12_500rpm_uncontrolled.yaml
+                 -o ${scripts_out}/rub_u.h5 --t-end 1.2 --quiet)
+add_test(NAME scripts_run_rub_controlled
+         COMMAND rubsim run ${PROJECT_SOURCE_DIR}/examples/rig12_500rpm_controlled.yaml
+                 -o ${scripts_out}/rub_c.h5 --t-end 1.2 --quiet)
+add_test(NAME scripts_modal_rig12
+         COMMAND rubsim modal ${PROJECT_SOURCE_DIR}/examples/rig12.yaml
+                 -o ${scripts_out}/rig12_modal.h5 --quiet)
+set_tests_properties(scripts_run_rub_uncontrolled scripts_run_rub_controlled scripts_modal_rig12
+                     PROPERTIES FIXTURES_SETUP scripts_rub TIMEOUT 300 LABELS scripts)
+
 add_test(NAME scripts_plot_compare
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py
                  ${PROJECT_SOURCE_DIR}/scripts ${scripts_out}/ring.h5 ${scripts_out}/ring_b.h5
+                 ${scripts_out}/rub_u.h5 ${scripts_out}/rub_c.h5 ${scripts_out}/rig12_modal.h5
                  ${scripts_out}/png)
 set_tests_properties(scripts_plot_compare PROPERTIES
-                     FIXTURES_REQUIRED scripts_ring TIMEOUT 300 LABELS scripts)
+                     FIXTURES_REQUIRED "scripts_ring;scripts_rub" TIMEOUT 600 LABELS scripts)
