@@ -164,9 +164,10 @@ class ScenarioReader {
     if (top.has("options") && !top.required("options").IsNull()) {
       const MapReader m = top.sub("options", "options");
       options_mark = m.mark();
-      m.allow({"dt", "t_end", "t0", "integrator", "theta", "gamma", "delassus", "solver", "policy",
-               "position_correction", "gap_stabilisation", "g_tol", "gravity", "output_interval",
-               "flush_interval", "refactor_tolerance", "dump_unconverged", "max_dumps"},
+      m.allow({"dt", "t_end", "t0", "integrator", "theta", "explicit_forces_at", "gamma",
+               "delassus", "solver", "policy", "position_correction", "gap_stabilisation", "g_tol",
+               "gravity", "output_interval", "flush_interval", "refactor_tolerance",
+               "dump_unconverged", "max_dumps"},
               "options");
       o.dt = m.number("dt", "s", o.dt);
       o.t_end = m.number("t_end", "s", o.t_end);
@@ -178,6 +179,11 @@ class ScenarioReader {
                      : integrator == "half-explicit" ? IntegratorKind::kHalfExplicit
                                                      : IntegratorKind::kMoreauJeanTheta;
       o.theta = m.number("theta", "-", o.theta);
+      o.explicit_forces_at =
+          m.choice("explicit_forces_at", {"predicted", "begin-of-step"}, "predicted") ==
+                  "begin-of-step"
+              ? ExplicitForcesAt::kBeginOfStep
+              : ExplicitForcesAt::kPredicted;
       o.gamma = m.number("gamma", "-", o.gamma);
       o.delassus = m.choice("delassus", {"sparse", "dense"}, "sparse") == "dense"
                        ? DelassusMethod::kDense

@@ -30,8 +30,10 @@
 //
 // Time integration: the force is explicit in h and stiff; the step must resolve the contact
 // oscillation, omega_c dt << 1 with omega_c^2 = (3/2) c_c delta^(1/2) / m. Moreau's midpoint scheme
-// (kMoreauMidpoint) integrates the elastic part symplectically; the theta scheme with an explicit h
-// gains energy of order (omega_c dt)^2 / 4 per step on an undamped contact.
+// (kMoreauMidpoint) integrates the elastic part symplectically, and so does the theta scheme on
+// rigid bodies (explicit forces at the predicted positions, decision 0004); evaluated at q_k (linear
+// bodies, or explicit_forces_at = kBeginOfStep) it gains energy of order (omega_c dt)^2 / 4 per
+// step on an undamped contact.
 #pragma once
 
 #include <Eigen/Core>

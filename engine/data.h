@@ -102,7 +102,7 @@ struct RunStats {
 
 struct Data {
   double t = 0.0;              ///< time [s]
-  Eigen::VectorXd q;           ///< nq positions
+  Eigen::VectorXd q;           ///< nq positions (q_h from (S1a) until restore_positions)
   Eigen::VectorXd u;           ///< nu velocities
   Eigen::VectorXd h;           ///< nu smooth forces (S2) [N]
   Eigen::VectorXd u_free;      ///< nu velocity without constraint impulses (S5)
@@ -111,7 +111,8 @@ struct Data {
   Eigen::VectorXd scratch_nu;  ///< nu workspace
   Eigen::VectorXd scratch_nq;  ///< nq workspace
 
-  std::vector<FrameState> frames;        ///< one per Model::frames
+  std::vector<FrameState> frames;        ///< one per Model::frames; after (S1a) the frames not in
+                                         ///< Model::rigid_row_frames stay at q_h until (S9)
   std::vector<BodyBlock> blocks;         ///< one per Model::bodies
   bool factor_valid = false;             ///< (S3) blocks hold a factor of the current Mhat
   double factor_dt = 0.0;                ///< dt the factor was computed with

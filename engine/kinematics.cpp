@@ -224,6 +224,13 @@ void evaluate_frames(const Model& model, Data& data) {
     evaluate_frame(model, data, model.frames[i], data.frames[i]);
 }
 
+void evaluate_frames(const Model& model, Data& data, const std::vector<int>& which) {
+  for (int i : which) {
+    const size_t f = static_cast<size_t>(i);
+    evaluate_frame(model, data, model.frames[f], data.frames[f]);
+  }
+}
+
 void evaluate_constraints(const Model& model, Data& data) {
   double g[6];
   for (size_t j = 0; j < model.joints.size(); ++j) {

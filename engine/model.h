@@ -126,6 +126,16 @@ enum class IntegratorKind {
   kMoreauMidpoint,    ///< Moreau's midpoint scheme, explicit h
   kHalfExplicit,      ///< MBSim's half-explicit time stepping: positions first, first order
 };
+/// Where the Moreau-Jean theta scheme evaluates the explicit smooth forces acting on rigid bodies
+/// (springs, loads, joint friction, user force elements): theory (S1a), docs/decisions/0004.
+/// Linear bodies, the constraint rows and the laws stay at q_k; the other integrators have their
+/// own evaluation point (S1).
+enum class ExplicitForcesAt {
+  kPredicted,    ///< default: rigid bodies at q_h = q_k + theta dt T(q_k) u_k (theta = 1/2: the
+                 ///< Stoermer-Verlet point); a spring's step has det 1 + (1 - 2 theta) (omega dt)^2
+  kBeginOfStep,  ///< at q_k, as before decision 0004: det 1 + (1 - theta) (omega dt)^2, a gain
+                 ///< of (omega dt)^2 / 2 of the energy per step at theta = 1/2
+};
 enum class DelassusMethod {
   kSparse,  ///< G from the compliance of each body at its constraint DOFs (default)
   kDense,   ///< G = W^T (Mhat^-1 W) with dense W, one factor solve per column (reference)
@@ -145,6 +155,7 @@ struct Options {
   double t0 = 0.0;            ///< start time [s]
   IntegratorKind integrator = IntegratorKind::kMoreauJeanTheta;
   double theta = 0.5;         ///< theta in [0.5, 1] (Moreau-Jean)
+  ExplicitForcesAt explicit_forces_at = ExplicitForcesAt::kPredicted;  ///< Moreau-Jean (S1a)
   double gamma = 1.0;         ///< activation: contact active when g + gamma dt gd_free <= g_tol,
                               ///< gamma in [0, 1]
   double g_tol = 1e-8;        ///< activation tolerance g_tol >= 0 [m]: contacts this close count as
@@ -211,6 +222,14 @@ class Model {
   std::vector<int> contact_row, contact_rows;   ///< first row and row count of each contact
   int n_rows = 0;                               ///< total constraint rows (m in docs/theory.md)
   int output_every = 0;                         ///< steps between output rows (0: none)
+  /// Some smooth force on a rigid body depends on positions (a spring or a viscous prismatic
+  /// joint on it, a load off its COM or a torque on a spatial body, any user force element), so
+  /// the theta scheme's predicted evaluation (S1a) changes h; false: gravity and gyroscopic terms
+  /// only, (S1a) is skipped. Set by build.
+  bool rigid_position_forces = false;
+  /// Frames on rigid bodies that joints and contacts use (sorted): after (S1a) only these are
+  /// evaluated again at q_k for the rows. Set by build.
+  std::vector<int> rigid_row_frames;
 
   int find_body(const std::string& name) const;   ///< -1 if absent
   int find_frame(const std::string& name) const;  ///< -1 if absent
@@ -226,5 +245,6 @@ const char* to_string(BodyKind kind);
 const char* to_string(JointKind kind);
 const char* to_string(ContactKind kind);
 const char* to_string(IntegratorKind kind);
+const char* to_string(ExplicitForcesAt at);  ///< "predicted", "begin-of-step"
 
 }  // namespace rubsim

@@ -27,6 +27,33 @@ void check_frame(const Model& model, int frame, const std::string& owner, const 
 
 int body_of(const Model& model, int frame) { return model.frames[static_cast<size_t>(frame)].body; }
 
+// Model::rigid_position_forces: does the prediction (S1a) change h? Springs and viscous prismatic
+// joints with a frame on a rigid body, loads at a frame off a rigid body's COM (the moment arm
+// turns) or with a torque on a spatial body (applied through R), and every user force element
+// when there is a rigid body (the engine cannot see what it reads). Gravity, the gyroscopic term
+// and viscous revolute joints (relative omega) do not depend on positions.
+bool has_rigid_position_forces(const Model& model) {
+  auto kind_at = [&](int frame) {
+    const int b = body_of(model, frame);
+    return b < 0 ? BodyKind::kLinear : model.bodies[static_cast<size_t>(b)].kind;
+  };
+  auto rigid = [&](int frame) { return kind_at(frame) != BodyKind::kLinear; };
+  for (const SpringDamper& s : model.springs)
+    if (rigid(s.frame1) || rigid(s.frame2)) return true;
+  for (const Joint& j : model.joints) {
+    const bool turning_axis = j.kind != JointKind::kRevolutePlanar;  // prismatic: axis of frame 1
+    if (j.d_viscous > 0.0 && turning_axis && (rigid(j.frame1) || rigid(j.frame2))) return true;
+  }
+  for (const ExternalLoad& l : model.loads) {
+    const bool off_com = model.frames[static_cast<size_t>(l.frame)].r != Eigen::Vector3d::Zero();
+    const bool torque = kind_at(l.frame) == BodyKind::kSpatial && l.M0 != Eigen::Vector3d::Zero();
+    if (rigid(l.frame) && (off_com || torque)) return true;
+  }
+  for (const Body& b : model.bodies)
+    if (b.kind != BodyKind::kLinear && !model.force_elements.empty()) return true;
+  return false;
+}
+
 /// (S10) signals, sensors and controllers: indices, periods and latencies on the step grid.
 template <class Unique>
 void validate_control(Model& model, Unique& unique) {
@@ -309,6 +336,10 @@ void validate(const Options& o) {
     opt("t_end must be > t0 = " + num(o.t0) + " s, got " + num(o.t_end) + " s");
   if (o.integrator == IntegratorKind::kMoreauJeanTheta && !(o.theta >= 0.5 && o.theta <= 1.0))
     opt("theta must be in [0.5, 1], got " + num(o.theta));
+  if (o.explicit_forces_at != ExplicitForcesAt::kPredicted &&
+      o.explicit_forces_at != ExplicitForcesAt::kBeginOfStep)
+    opt("explicit_forces_at must be predicted or begin-of-step, got the value " +
+        std::to_string(static_cast<int>(o.explicit_forces_at)));
   if (!(o.gamma >= 0.0 && o.gamma <= 1.0)) opt("gamma must be in [0, 1], got " + num(o.gamma));
   if (!(o.g_tol >= 0.0) || !std::isfinite(o.g_tol))
     opt("activation tolerance g_tol must be >= 0 m, got " + num(o.g_tol) + " m");
@@ -488,6 +519,15 @@ Model ModelBuilder::build() {
   const Options& o = model.options;
   model.output_every =
       o.output_interval > 0.0 ? static_cast<int>(std::lround(o.output_interval / o.dt)) : 0;
+  model.rigid_position_forces = has_rigid_position_forces(model);
+  std::set<int> row_frames;
+  for (const Joint& j : model.joints) row_frames.insert({j.frame1, j.frame2});
+  for (const Contact& c : model.contacts) row_frames.insert({c.frame1, c.frame2});
+  for (int f : row_frames) {
+    const int b = body_of(model, f);
+    if (b >= 0 && model.bodies[static_cast<size_t>(b)].kind != BodyKind::kLinear)
+      model.rigid_row_frames.push_back(f);
+  }
   return model;
 }
 
@@ -514,6 +554,13 @@ const char* to_string(ContactKind kind) {
     case ContactKind::kSpherePlane: return "sphere-plane";
     case ContactKind::kCircleInCircle: return "circle-in-circle";
     case ContactKind::kSphereSphere: return "sphere-sphere";
+  }
+  return "?";
+}
+const char* to_string(ExplicitForcesAt at) {
+  switch (at) {
+    case ExplicitForcesAt::kPredicted: return "predicted";
+    case ExplicitForcesAt::kBeginOfStep: return "begin-of-step";
   }
   return "?";
 }

@@ -41,6 +41,7 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
   writer_.set_attribute("", "integrator", to_string(o.integrator));
   writer_.set_attribute("", "dt [s]", o.dt);
   writer_.set_attribute("", "theta", o.theta);
+  writer_.set_attribute("", "explicit forces at", to_string(o.explicit_forces_at));
   writer_.set_attribute("", "t_end [s]", o.t_end);
   writer_.set_attribute("", "output interval [s]", o.output_interval);
   writer_.create_group("objects", "bodies: positions q and velocities u");

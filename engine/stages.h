@@ -2,6 +2,9 @@
 // (const Model&, Data&); engine/step.cpp calls them in order.
 //
 //   (S1)  predict_positions      positions and time where the laws are evaluated
+//   (S1a) predict_force_positions, restore_positions
+//                                theta scheme: rigid bodies to q_h = q_k + theta dt T(q_k) u_k for
+//                                their explicit forces, then back to q_k (the rows' frames again)
 //   (S2)  evaluate_frames        frame kinematics at (q, u, t_eval)
 //         compute_h              smooth forces h(q, u, t_eval)
 //         evaluate_constraints   rows of W, w, g for joints and contacts
@@ -19,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/data.h"
 #include "engine/model.h"
@@ -32,7 +36,11 @@ class SolverError : public std::runtime_error {
 };
 
 void predict_positions(const Model& model, Data& data);     // (S1)
+void predict_force_positions(const Model& model, Data& data);  // (S1a)
+void restore_positions(const Model& model, Data& data);     // (S1a) q = q_k, rows' frames
 void evaluate_frames(const Model& model, Data& data);       // (S2)
+/// Frame kinematics of the listed frames only (indices into Model::frames). No allocation.
+void evaluate_frames(const Model& model, Data& data, const std::vector<int>& which);
 void compute_h(const Model& model, Data& data);             // (S2)
 void evaluate_constraints(const Model& model, Data& data);  // (S2), (S4)
 void factorize(const Model& model, Data& data);             // (S3)
@@ -55,6 +63,10 @@ void constraint_positions(const Model& model, Data& data, Eigen::VectorXd& g_end
 
 /// q += T(q) du for every body (spatial bodies: exponential map of the body-frame rotation).
 void displace_positions(const Model& model, Data& data, const Eigen::VectorXd& du);
+
+/// (S1a) applies: Moreau-Jean with Options::explicit_forces_at = kPredicted on a model with
+/// position-dependent forces on rigid bodies (Model::rigid_position_forces).
+bool forces_at_predicted_positions(const Model& model);
 
 /// Implicitness of the current integrator: theta for Moreau-Jean, 0 for the explicit schemes.
 double implicit_theta(const Options& options);

@@ -13,9 +13,13 @@ void step(const Model& model, Data& data) {
   if (!data.control_started) start_control(model, data);
   // (S1) positions and time at which h, W and the laws are evaluated
   predict_positions(model, data);
-  // (S2) kinematics, smooth forces, constraint rows and the active set (S4: W, w)
+  // (S2) kinematics and smooth forces; theta scheme: rigid bodies at q_h (S1a)
+  const bool at_q_h = forces_at_predicted_positions(model);
+  if (at_q_h) predict_force_positions(model, data);
   evaluate_frames(model, data);
   compute_h(model, data);
+  if (at_q_h) restore_positions(model, data);  // back to q_k, the rows' frames again
+  // (S2) constraint rows and the active set (S4: W, w)
   evaluate_constraints(model, data);
   // (S3) iteration matrix, factorised once and reused while unchanged
   factorize(model, data);

@@ -379,6 +379,7 @@ TEST_CASE("scenario: defaults are the engine's, ground is the world frame", "[ap
   const Model m = parse(kBall);
   const Options defaults;
   CHECK(m.options.theta == defaults.theta);
+  CHECK(m.options.explicit_forces_at == defaults.explicit_forces_at);
   CHECK(m.options.output_interval == defaults.output_interval);
   CHECK(m.options.prox.max_iterations == defaults.prox.max_iterations);
   CHECK(m.options.gravity == Eigen::Vector3d::Zero());
@@ -393,6 +394,12 @@ TEST_CASE("scenario: defaults are the engine's, ground is the world frame", "[ap
   CHECK(o.options.t_end == 0.05);
   CHECK(o.options.dt == 2e-4);
   CHECK(default_output_path("examples/bouncing_ball.yaml") == "bouncing_ball.h5");
+  // the theta scheme's evaluation point of the explicit forces (docs/decisions/0004)
+  const Model b =
+      parse(ball_with("  t_end: 0.1", "  t_end: 0.1\n  explicit_forces_at: begin-of-step"));
+  CHECK(b.options.explicit_forces_at == ExplicitForcesAt::kBeginOfStep);
+  REQUIRE_THROWS_WITH(parse(ball_with("  t_end: 0.1", "  t_end: 0.1\n  explicit_forces_at: late")),
+                      Contains("explicit_forces_at"));
 }
 
 TEST_CASE("scenario: the complete example of docs/scenario-format.md reads",

@@ -431,13 +431,16 @@ TEST_CASE("active bearing: energy is conserved without friction and currents (Mo
   CHECK(e.nonconverged == 0);
 }
 
-// Known engine limitation (reported to engine/): the Moreau-Jean theta scheme evaluates the
-// explicit part of h at q_k (integrator.cpp, S1), so a spring between rigid bodies at theta = 0.5
-// maps (q, u) by [[1 - (w dt)^2 / 2, dt], [-w^2 dt, 1]], whose determinant is 1 + (w dt)^2 / 2:
-// the amplitude grows at w^2 dt / 4 per second (3.1 1/s for the 56 Hz membrane mode at
-// dt = 1e-4 s, more than that mode's joint damping). Kept visible, not failing, until S1 changes.
-TEST_CASE("active bearing: energy and decay at theta = 0.5 (engine limitation)",
-          "[elements][active_bearing][!mayfail]") {
+// The Moreau-Jean theta scheme evaluated the explicit part of h at q_k until decision 0004: a
+// spring between rigid bodies at theta = 0.5 then maps (q, u) by
+// [[1 - (w dt)^2 / 2, dt], [-w^2 dt, 1]], whose determinant is 1 + (w dt)^2 / 2, and the membrane
+// modes grew at w^2 dt / 4 per second (3.1 1/s for the 56 Hz mode at dt = 1e-4 s, more than its
+// joint damping; energy x19 in 1 s without friction). At the predicted positions (S1a, the
+// default) the step has determinant 1 and the linkage keeps its energy and decay like the midpoint
+// scheme: measured energy within 1.3e-4 over 1 s, decay 22.83 and 7.148 1/s against 22.38 and
+// 7.142 1/s.
+TEST_CASE("active bearing: energy and decay at theta = 0.5",
+          "[elements][active_bearing]") {
   const EnergyRun e = energy_run(IntegratorKind::kMoreauJeanTheta, 0.5);
   CAPTURE(e.E0, e.worst / e.E0, e.x_peak);
   CHECK(e.worst <= tol::kLinkageEnergy * e.E0);

@@ -5,8 +5,9 @@
 // figures): the regime, the contact force, the deflection beyond the gap where the mount yields,
 // no contact before the excitation; and the implicit ring mount: a 3-DOF linear body decays like
 // the exact damped oscillator at dt = 1e-4 s, where the same mount as explicit spring-dampers with
-// 5 % damping gains energy (an explicit force in the theta scheme adds (omega dt)^2 / 2 of the
-// energy per step, the damping takes 2 zeta omega dt).
+// 5 % damping gained energy while the theta scheme evaluated them at q_k (an explicit force there
+// adds (omega dt)^2 / 2 of the energy per step, the damping takes 2 zeta omega dt); at the
+// predicted positions (decision 0004, the default) they decay like the exact oscillator.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -88,7 +89,7 @@ TEST_CASE("rub scenarios: the fixed ring stays the default of the rig models", "
 }
 
 TEST_CASE("rub scenarios: the ring mount as a linear body is implicit and decays exactly, "
-          "explicit springs gain energy at dt = 1e-4 s", "[rotor][rub]") {
+          "explicit springs gain energy at dt = 1e-4 s when evaluated at q_k", "[rotor][rub]") {
   // Ring m = 2 kg on k = 1.6e7 N/m with 5 % damping (the previous session's mount, which needed
   // dt = 1e-5 s): omega dt = 0.28 at 1e-4 s. Pushed 0.1 mm (inside the 0.3 mm gap), let go; the
   // mount's energy E = (k (x^2 + y^2) + m (vx^2 + vy^2)) / 2 after 20 ms (9 periods) against the
@@ -100,8 +101,10 @@ TEST_CASE("rub scenarios: the ring mount as a linear body is implicit and decays
   o.options.output_interval = 0.0;
   const double omega = std::sqrt(o.ring_k / o.ring_mass), x0 = 1e-4, t = 0.02;
   const int steps = static_cast<int>(std::lround(t / o.options.dt));
-  auto energy_ratio = [&](RingSupport support, double zeta) {
+  auto energy_ratio = [&](RingSupport support, double zeta,
+                          ExplicitForcesAt at = ExplicitForcesAt::kPredicted) {
     o.ring_support = support;
+    o.options.explicit_forces_at = at;
     o.ring_d = 2.0 * zeta * std::sqrt(o.ring_k * o.ring_mass);
     const RigModel rig = rig12_model(o);
     Data d = make_data(rig.model);
@@ -133,15 +136,28 @@ TEST_CASE("rub scenarios: the ring mount as a linear body is implicit and decays
   const double linear = energy_ratio(RingSupport::kMounted, zeta);
   CHECK(linear == Approx(trapezoidal).epsilon(1e-9));
   CHECK(linear == Approx(exact).epsilon(0.1));
-  // Explicit spring-dampers in the theta scheme: per step the energy grows by (omega dt)^2 / 2
-  // (4.0 %) and the damping takes 2 zeta omega dt (2.8 %): it grows, and with 1 % damping it
-  // grows until the ring hits the rotor.
+  // Explicit spring-dampers, evaluated at q_k (the theta scheme before decision 0004,
+  // explicit_forces_at = kBeginOfStep): per step the energy grows by (omega dt)^2 / 2 (4.0 %) and
+  // the damping takes 2 zeta omega dt (2.8 %): it grows, and with 1 % damping it grows until the
+  // ring hits the rotor.
+  const double old_springs =
+      energy_ratio(RingSupport::kMountedSprings, 0.05, ExplicitForcesAt::kBeginOfStep);
+  const double old_springs_01 =
+      energy_ratio(RingSupport::kMountedSprings, 0.01, ExplicitForcesAt::kBeginOfStep);
+  // At the predicted positions (S1a, the default) the springs' step is Stoermer-Verlet: the
+  // energy decays with the damping.
   const double springs = energy_ratio(RingSupport::kMountedSprings, 0.05);
-  CAPTURE(linear, springs, exact, trapezoidal);
-  CHECK(springs > 1.0);
-  CHECK(energy_ratio(RingSupport::kMountedSprings, 0.01) > 4.0);
-  // With the scenarios' zeta = 0.7 the explicit mount is stable too (2 zeta omega dt > (omega
-  // dt)^2 / 2), and close to the implicit one.
+  const double springs_01 = energy_ratio(RingSupport::kMountedSprings, 0.01);
+  CAPTURE(linear, springs, springs_01, old_springs, old_springs_01, exact, trapezoidal,
+          std::exp(-2.0 * 0.01 * omega * t));
+  CHECK(old_springs > 1.0);
+  CHECK(old_springs_01 > 4.0);
+  // measured 3.40e-3 against 3.49e-3 (zeta 0.05) and 0.3239 against 0.3226 (zeta 0.01)
+  CHECK(springs == Approx(exact).epsilon(0.1));
+  CHECK(springs_01 == Approx(std::exp(-2.0 * 0.01 * omega * t)).epsilon(0.1));
+  // With the scenarios' zeta = 0.7 the explicit mount is stable either way (2 zeta omega dt >
+  // (omega dt)^2 / 2), and close to the implicit one.
+  CHECK(energy_ratio(RingSupport::kMountedSprings, 0.7, ExplicitForcesAt::kBeginOfStep) < 1e-6);
   CHECK(energy_ratio(RingSupport::kMountedSprings, 0.7) < 1e-6);
 }
 

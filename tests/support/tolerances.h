@@ -28,8 +28,9 @@ constexpr double kFclibError = 1e-8;
 /// products of order 1 (measured 0 at printed precision); 1e-12.
 constexpr double kRegularisedLaw = 1e-12;
 /// Undamped ball drop (c_c = 1e9 N/m^1.5, 1 m/s), midpoint scheme at dt = 1e-6 s (about 800
-/// steps in contact): |v_out / v_in - 1| measured 5.5e-9; 1e-7. (The theta scheme with its
-/// explicit h gains 3.5e-3 here; see contacts/README.md.)
+/// steps in contact): |v_out / v_in - 1| measured 5.5e-9; 1e-7. (The theta scheme gained 3.5e-3
+/// here while it evaluated h at q_k; at the predicted positions, decision 0004, it too gives
+/// 1 - 5.5e-9.)
 constexpr double kRegularisedElastic = 1e-7;
 /// Hunt & Crossley's alpha = (1 - e) / v_in against the measured restitution (ball drop, midpoint,
 /// dt = 1e-6 s): measured e_eff = 0.9090 for e = 0.9 and 0.7680 for e = 0.7 (and 0.6630 for 0.5,
@@ -83,6 +84,50 @@ constexpr double kIntegratorAgreement = 1e-2;
 /// Relative energy growth bound of the stiff chain at omega_max dt ~ 63 (theta = 0.5: exact
 /// conservation of the quadratic energy up to round-off).
 constexpr double kLinearEnergy = 1e-9;
+
+// ---- engine: explicit forces at the predicted positions (S1a), test_explicit_forces.cpp ------
+/// One step of the rigid oscillator against its closed-form matrix and determinant (entries of
+/// order 1, a few products): measured 3.5e-18 (entries) and 1.1e-16 (det); 1e-12.
+constexpr double kStepMatrix = 1e-12;
+/// Energy of the kPredicted oscillator against the modified-energy bound (a/4) / (1 - a/4),
+/// relative to the bound (max) or to E0 (min): round-off over 1e5 steps, measured 2.0e-12 above
+/// the bound and 1.5e-14 below E0; 1e-9.
+constexpr double kModifiedEnergyRoundoff = 1e-9;
+/// The bound is attained: 1e5 steps sample the phase densely (periods of 31 and 126 steps), the
+/// largest deviation is within this fraction of the bound: measured 2.1e-9; 1e-6.
+constexpr double kModifiedEnergySampling = 1e-6;
+/// kBeginOfStep: per-step energy gain from ln(E_n / E0) / n over e^12 of growth against
+/// (omega dt)^2 / 2 (the energy's oscillation within a period, O(a), is a small part of 12):
+/// measured -0.20 % (omega dt = 0.2) and +0.09 % (0.05); 2 %.
+constexpr double kEnergyGainRate = 2e-2;
+/// Energy bounded, not drifting: the largest relative deviation over the last tenth of 1e5 steps
+/// may exceed the first tenth's by this fraction (an oscillation of the modified energy samples
+/// nearly the same extremes; a drift of (omega dt)^2 per step would multiply it): two bodies on a
+/// spring, measured last / first = 0.98; 0.1.
+constexpr double kNoEnergyDrift = 0.1;
+/// Theta (1/2, predicted) against Moreau midpoint on unconstrained planar bodies, 1000 steps,
+/// state of order 1: the same step up to the order of the additions, measured 1.4e-14; 1e-12.
+constexpr double kSchemeEquivalence = 1e-12;
+/// Spatial body turned by an offset spring (omega_max dt = 0.071, 1e5 steps): largest energy loss
+/// relative to E0. Measured 1.0e-3: the modified energy's oscillation (7.7e-4, as Moreau midpoint
+/// keeps it for ever) plus a slow loss of O(dt^2) per unit time from the single exponential map of
+/// (S8) (scratch run: 2.6e-3 after 1e6 steps; 6x less at dt / 2); 2e-3. It never gains.
+constexpr double kSpatialSpringLoss = 2e-3;
+/// Linear and angular momentum of two free bodies on a spring: round-off of 1e5 steps relative
+/// to |P0|, |L0|: measured 2.4e-14 and 9.8e-13; 1e-11.
+constexpr double kMomentumRoundoff = 1e-11;
+/// The kPredicted oscillator against its exact discrete solution x0 cos(n phi), relative to x0:
+/// round-off of phi over up to 2000 steps, measured 1.0e-12; 1e-10.
+constexpr double kDiscreteHarmonic = 1e-10;
+/// Observed order log2(e_dt / e_dt/2) of the kPredicted oscillator against 2 (Stoermer-Verlet,
+/// dt = 4e-3 .. 1e-3 s at omega = 10 rad/s): measured 2.0005 and 2.0001; 0.05.
+constexpr double kSecondOrder = 0.05;
+/// Ball resting on the plane, pulled by the spring: la_N against m g + k d, relative: one contact,
+/// exact block solve, measured 0; 1e-6 (solver tolerance level).
+constexpr double kSpringContactForce = 1e-6;
+/// Its velocity-level law on the active set: gd_N+ >= -tol and |La_N gd_N+| / (m |gd_N+| + La_N)
+/// [m/s]: measured 0 (one contact, exact); 1e-8 (solver tolerance level).
+constexpr double kSpringContactVelocity = 1e-8;
 
 // ---- physics -----------------------------------------------------------------------------------
 /// Apex height of the bouncing ball at dt = 1e-4 s: impacts resolved to one step, height error
@@ -177,9 +222,11 @@ constexpr double kRotorReductionExact = 1e-9;
 /// reduction, not round-off); 1e-3.
 constexpr double kRotorReductionTruncated = 1e-3;
 /// Rig rotors against the measured standing frequencies [T Tables 3.1, 3.2] ("approx." values):
-/// after calibrating the bearing mounting (2 parameters, 5 frequencies, rotor/README.md) the
-/// largest error is 5.5 % (12 mm shaft, 3rd mode); 7 %.
-constexpr double kRotorRigFrequency = 0.07;
+/// the aim of issue 3, 3 %. After calibrating 4 parameters on the 5 frequencies (mounting k and
+/// k_tilt, the 12 mm rig's big-disk offset beyond C and diameter; least squares on log f,
+/// rotor/tools/rig_frequency_fit.cpp, docs/rig-parameters.md) the largest error is 1.7 % (40 mm
+/// shaft, 1st mode), the rms 0.85 %; with the mounting alone it was 5.5 % (12 mm, 3rd mode).
+constexpr double kRotorRigFrequency = 0.03;
 /// Rig frequencies at 20 mm and 5 mm elements: measured <= 2.4e-7; 1e-4.
 constexpr double kRotorRigMesh = 1e-4;
 /// Friswell et al., Dynamics of Rotating Machines, Example 5.9.1 (6 elements, the book's own
@@ -203,25 +250,27 @@ constexpr double kRotorJeffcottPhase = 5e-4;
 /// energy, the gyroscopic terms do no work, the damping removes energy); 1e-9 for round-off.
 constexpr double kRotorStiffEnergy = 1e-9;
 /// Free vibration frequency from zero crossings over 1 s against the first standing
-/// eigenfrequency (12 mm rig, 23.9 Hz, dt = 1e-4 s): measured 1.1e-4 (the higher modes in the
+/// eigenfrequency (12 mm rig, 24.0 Hz, dt = 1e-4 s): measured 2.2e-4 (the higher modes in the
 /// static initial line shift the crossings; the trapezoidal error is (w dt)^2 / 12 = 2e-5); 1e-3.
 constexpr double kRotorFreeVibration = 1e-3;
-/// Craig-Bampton (boundary: magnetic and auxiliary disks, 4 + 4 + 2 modes, cut-off 1255 Hz)
+/// Craig-Bampton (boundary: magnetic and auxiliary disks, 4 + 4 + 2 modes, cut-off 1250 Hz)
 /// against the full 12 mm rig: the four bending frequencies below half the cut-off, measured
-/// <= 1.1e-4 (404 Hz mode), and the unbalance response at 500 rpm, 8.4e-7; 1e-3.
+/// <= 9.4e-5 (378 Hz mode), and the unbalance response at 500 rpm, 8.1e-7; 1e-3.
 constexpr double kRotorCraigBamptonFrequency = 1e-3;
-/// Craig-Bampton (boundary: magnetic and auxiliary disks, 10 + 10 + 2 modes) against the full
+/// Craig-Bampton (boundary: magnetic and auxiliary disks, 12 + 12 + 2 modes) against the full
 /// 12 mm rig, impact of the disk on the ring and 50 ms of whirl around it: impulse of the first
-/// impact, measured 2.4e-5 (6 modes: 2.1e-4); 1e-3.
+/// impact, measured 4.5e-4 (6 modes: 1.3e-2; 8 and 10 modes: 9.7e-4, the 11th and 12th
+/// fixed-interface modes of the calibrated rig matter); 1e-3.
 constexpr double kRotorCraigBamptonImpulse = 1e-3;
-/// ... and the largest orbit difference relative to the largest orbit radius: measured 1.2e-3
-/// (6 modes: 4.7e-2, the truncated modes shift the whirl phase); 1e-2.
+/// ... and the largest orbit difference relative to the largest orbit radius: measured 5.1e-3
+/// (6 modes: 5.0e-2, 10 modes: 2.9e-2, 14 and 20 modes: 3.3e-3, 4.1e-3: the truncated modes
+/// shift the whirl phase); 1e-2.
 constexpr double kRotorCraigBamptonOrbit = 1e-2;
 /// Rubbing disk: |La_T| = mu La_N while slipping, relative to La_N: measured 0 (the projection
 /// onto the friction interval is exact when sliding); 1e-6 for other solver paths.
 constexpr double kRotorRubSlip = 1e-6;
 /// Mean torsion of the rubbing disk over 0.8 s against -sign(Omega) mu N R C_phi with the mean
-/// normal force: measured 5.4e-3 (the lightly damped 37 Hz torsion mode leaves end-of-window
+/// normal force: measured 7.9e-3 (the lightly damped 41 Hz torsion mode leaves end-of-window
 /// terms J (u_end - u_start) / (T M) of up to ~1e-2); 3e-2.
 constexpr double kRotorRubTorsion = 3e-2;
 
