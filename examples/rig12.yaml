@@ -3,10 +3,11 @@
 # magnetic-bearing disk, the big disk and the auxiliary-bearing (contact) disk.
 #
 # `rig: 12mm` is the preset rotor/rigs.h rig_12mm_shaft(): disk masses and shaft diameter from
-# [T Table C.2]; positions, disk diameters and inertias, material and damping chosen, and the
-# bearing mounting calibrated on the measured eigenfrequencies 24, 97 and 231 Hz [T Table 3.2]
-# (choices and reasons: rotor/README.md). The preset gives 23.9, 102.0 and 218.3 Hz at present
-# (`rubsim modal` prints them): the 2nd and 3rd are 5 % off, outside the 3 % aim of issue 3.
+# [T Table C.2]; positions, disk diameters and inertias, material and damping chosen; the
+# bearing mounting, the big disk's position (18.5 mm beyond C) and diameter (130 mm) calibrated
+# on the measured eigenfrequencies of both rigs, here 24, 97 and 231 Hz [T Table 3.2] (choices
+# and reasons: docs/rig-parameters.md; the search: rotor/tools/rig_frequency_fit.cpp). The
+# preset gives 24.0, 97.0 and 230.4 Hz (`rubsim modal` prints them), within 0.3 %.
 #
 #   rubsim modal examples/rig12.yaml -o rig12_modal.h5      # frequencies, Campbell, criticals
 #   /usr/bin/python3 scripts/plot_campbell.py rig12_modal.h5  # Campbell diagram, mode shapes

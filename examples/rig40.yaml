@@ -4,8 +4,9 @@
 #
 # `rig: 40mm` is the preset rotor/rigs.h rig_40mm_shaft(): disk masses and shaft diameter from
 # [T Table B.2]; positions, disk diameters and inertias, material and damping chosen, and the
-# bearing mounting calibrated so that the standing rotor matches the measured eigenfrequencies
-# 110 and 367 Hz [T Table 3.1] within 3 % (choices and reasons: rotor/README.md).
+# bearing mounting calibrated on the measured eigenfrequencies of both rigs (choices and reasons:
+# docs/rig-parameters.md): the standing rotor gives 108.1 and 369.7 Hz against the measured 110
+# and 367 Hz [T Table 3.1], within 1.7 % (`rubsim modal` prints them).
 #
 #   rubsim modal examples/rig40.yaml -o rig40_modal.h5 --speeds 0:30000:61
 #   /usr/bin/python3 scripts/plot_campbell.py rig40_modal.h5

@@ -22,3 +22,8 @@ add_library(rubsim_rotor_element
 )
 target_link_libraries(rubsim_rotor_element PUBLIC rubsim_rotor rubsim_engine rubsim_contacts
                       rubsim_elements rubsim_controller PRIVATE rubsim_flags)
+
+# rig_frequency_fit: the calibration of the rig rotors on the measured frequencies [T Tables 3.1,
+# 3.2] (docs/rig-parameters.md "Frequency calibration"); a program, not part of the libraries.
+add_executable(rig_frequency_fit tools/rig_frequency_fit.cpp)
+target_link_libraries(rig_frequency_fit PRIVATE rubsim_rotor rubsim_flags)

@@ -16,19 +16,21 @@ constexpr double kMinSpacing = 1e-6;
 
 RigData common_40mm_12mm() {
   RigData r;
-  // Layout (rotor/README.md): drive-end bearing at z = 0; [T Figs. B.1, C.1] dimensions measured
-  // from it: A magnetic-bearing disk, B auxiliary-bearing disk, C big disk (the only dimension
-  // that differs between the configurations, and the big disk is the component [T 3] says is
-  // moved to change the resonances), D the open-end bearing. The shaft ends at the bearings.
+  // Layout (docs/rig-parameters.md): drive-end bearing at z = 0; [T Figs. B.1, C.1] dimensions
+  // measured from it: A magnetic-bearing disk, B auxiliary-bearing disk, C big disk (the only
+  // dimension that differs between the configurations, and the big disk is the component [T 3]
+  // says is moved to change the resonances; on the 12 mm rig its mid-plane at
+  // C + kBigDiskOffset12mm), D the open-end bearing. The shaft ends at the bearings.
   r.z_bearing_drive = 0.0;
   r.z_bearing_open = 0.590;  // D
   r.shaft_length = 0.590;
   // Bearing mounting, calibrated on [T Tables 3.1, 3.2] jointly for both configurations (same
-  // housings): [T Tables B.2, C.2] give 6000 N/mm, with which the 40 mm rotor cannot reach its
-  // measured 110 / 367 Hz (85 / 235 Hz, README); 3.4e7 N/m and a small moment stiffness
-  // 600 N m/rad of the mounting fit all five frequencies within 5.5 %.
+  // housings), together with the 12 mm rig's big-disk position and diameter (least squares on
+  // log f, rotor/tools/rig_frequency_fit.cpp, docs/rig-parameters.md): [T Tables B.2, C.2] give
+  // 6000 N/mm, with which the 40 mm rotor cannot reach its measured 110 / 367 Hz (85 / 235 Hz);
+  // 3.4e7 N/m and a small moment stiffness 500 N m/rad fit all five within 1.7 %.
   r.k_bearing = 3.4e7;
-  r.k_tilt_bearing = 600.0;
+  r.k_tilt_bearing = 500.0;
   r.d_bearing = 200.0;  // chosen: bearing-mode damping ratio of about 1 % (README)
   r.eta = 1.0e-5;       // chosen: steel, modal damping eta omega / 2 = 0.075 % at 24 Hz
   r.max_element_length = 0.02;
@@ -51,7 +53,9 @@ RigData rig_12mm_shaft() {
   r.shaft_diameter = 0.012;
   r.magnetic_bearing_disk = {0.175, 0.519, 0.060, 0.012};   // A [T Tables C.1, C.2]
   r.auxiliary_bearing_disk = {0.280, 0.791, 0.080, 0.012};  // B
-  r.big_disk = {0.380, 2.51, 0.150, 0.012};                 // C
+  // C + offset and 130 mm diameter (24.3 mm thick), calibrated: the position sets the 2nd mode,
+  // the diametral inertia the 3rd, in which the big disk tilts (docs/rig-parameters.md).
+  r.big_disk = {0.380 + kBigDiskOffset12mm, 2.51, 0.130, 0.012};
   return r;
 }
 

@@ -3,8 +3,9 @@
 // disks: the magnetic-bearing disk, the big disk and the auxiliary-bearing (contact) disk.
 // [T] gives the disk masses, the shaft diameter, the bearing mounting stiffness and four
 // dimensions A < B < C < D without saying which is which; the choices made here (positions,
-// disk diameters and inertias, material, damping, the bearing mounting calibrated on the
-// measured frequencies [T Tables 3.1, 3.2]) and their reasons are in rotor/README.md.
+// disk diameters and inertias, material, damping; the bearing mounting and the 12 mm rig's
+// big-disk position and diameter calibrated on the measured frequencies [T Tables 3.1, 3.2] by
+// rotor/tools/rig_frequency_fit.cpp) and their reasons are in docs/rig-parameters.md.
 #pragma once
 
 #include "rotor/shaft.h"
@@ -45,6 +46,13 @@ constexpr double rpm(double n) { return n * 3.14159265358979323846 / 30.0; }
 
 /// The bearing mounting stiffness of [T Tables B.2, C.2], 6000 N/mm [N/m].
 constexpr double kNominalBearingStiffness = 6.0e6;
+
+/// Distance [m] of the 12 mm rig's big-disk mid-plane beyond its dimension C of [T Table C.1]
+/// (calibrated on [T Table 3.2]; docs/rig-parameters.md): the drawings are not in the text, and
+/// the big disk is the component that is moved on the rig [T 3]; no J_d, clamping stiffness or
+/// tilt stiffness brings the 12 mm rotor's 2nd mode within 3 % without it. The 40 mm rig's big
+/// disk stays at C (its two frequencies are met by the mounting alone).
+constexpr double kBigDiskOffset12mm = 0.0185;
 
 /// [T appendix B] "40 mm shaft", calibrated bearing mounting (README).
 RigData rig_40mm_shaft();

@@ -66,7 +66,7 @@ TEST_CASE("rotor element: Craig-Bampton and full model agree on an impact in the
   const History a = run(full_m, aux, t_end);
   REQUIRE(a.t_first > 0.0);
   std::vector<double> orbit_err;
-  for (int n_bending : {6, 10}) {
+  for (int n_bending : {6, 12}) {
     rr::CraigBamptonOptions cbo;
     cbo.boundary_nodes = {nodes.magnetic_bearing_disk, aux};
     cbo.n_bending = n_bending;
@@ -84,7 +84,7 @@ TEST_CASE("rotor element: Craig-Bampton and full model agree on an impact in the
     orbit_err.push_back(d_max / r_max);
     CAPTURE(n_bending, a.P_first, b.P_first, d_max, r_max);
     CHECK(std::abs(a.t_first - b.t_first) <= 1.5 * o.dt);
-    if (n_bending == 10) {
+    if (n_bending == 12) {
       CHECK(std::abs(b.P_first / a.P_first - 1.0) <= tol::kRotorCraigBamptonImpulse);
       CHECK(d_max <= tol::kRotorCraigBamptonOrbit * r_max);
     }

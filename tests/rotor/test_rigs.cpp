@@ -1,5 +1,6 @@
 // The two test-rig rotors of [T 3, appendices B, C] against the measured standing-rotor
-// frequencies [T Tables 3.1, 3.2]. The comparison table is in rotor/README.md.
+// frequencies [T Tables 3.1, 3.2]. The comparison table is in docs/rig-parameters.md; the
+// calibration is rotor/tools/rig_frequency_fit.cpp.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -32,12 +33,62 @@ void compare(const char* name, const rr::RigData& rig, const std::vector<double>
   }
 }
 
+/// (F3) of rotor/tools/rig_frequency_fit.cpp: rms of ln(f / f_measured) over the five measured
+/// frequencies [T Tables 3.1, 3.2].
+double rms_log_misfit(const rr::RigData& rig40, const rr::RigData& rig12) {
+  const std::vector<double> f40 = bending_hz(rig40), f12 = bending_hz(rig12);
+  const double f[5] = {f40[0], f40[1], f12[0], f12[1], f12[2]};
+  const double measured[5] = {110.0, 367.0, 24.0, 97.0, 231.0};
+  double s = 0.0;
+  for (int i = 0; i < 5; ++i) s += std::pow(std::log(f[i] / measured[i]), 2);
+  return std::sqrt(s / 5);
+}
+
 }  // namespace
 
 TEST_CASE("rigs: standing eigenfrequencies against the measured [T Tables 3.1, 3.2]",
           "[rotor][rigs]") {
   compare("40 mm shaft", rr::rig_40mm_shaft(), {110.0, 367.0});
   compare("12 mm shaft", rr::rig_12mm_shaft(), {24.0, 97.0, 231.0});
+}
+
+TEST_CASE("rigs: the calibrated parameters are a minimum of the log-frequency misfit",
+          "[rotor][rigs]") {
+  // The four calibrated quantities (docs/rig-parameters.md): the mounting's k and k_tilt (both
+  // rigs), the 12 mm rig's big-disk position and diameter. Moving any of them away from the
+  // preset, in either direction, makes the fit to [T Tables 3.1, 3.2] worse.
+  const double preset = rms_log_misfit(rr::rig_40mm_shaft(), rr::rig_12mm_shaft());
+  INFO("preset rms " << preset);
+  struct Move {
+    const char* name;
+    void (*apply)(rr::RigData&, double sign);
+  };
+  const Move moves[] = {
+      {"k x 1.1", [](rr::RigData& r, double s) { r.k_bearing *= std::pow(1.1, s); }},
+      {"k_tilt x 1.2", [](rr::RigData& r, double s) { r.k_tilt_bearing *= std::pow(1.2, s); }},
+  };
+  for (const Move& m : moves) {
+    for (double sign : {-1.0, 1.0}) {
+      rr::RigData r40 = rr::rig_40mm_shaft(), r12 = rr::rig_12mm_shaft();
+      m.apply(r40, sign);
+      m.apply(r12, sign);
+      const double moved = rms_log_misfit(r40, r12);
+      INFO(m.name << ", sign " << sign << ": rms " << moved);
+      CHECK(moved > preset);
+    }
+  }
+  for (double sign : {-1.0, 1.0}) {  // the 12 mm rig's big disk: its position and diameter (J_d)
+    rr::RigData r12 = rr::rig_12mm_shaft();
+    r12.big_disk.z += 0.005 * sign;
+    const double moved_z = rms_log_misfit(rr::rig_40mm_shaft(), r12);
+    r12 = rr::rig_12mm_shaft();
+    r12.big_disk.outer_diameter += 0.010 * sign;
+    const double moved_D = rms_log_misfit(rr::rig_40mm_shaft(), r12);
+    INFO("sign " << sign << ": big disk +- 5 mm: rms " << moved_z << ", D_big12 +- 10 mm: rms "
+                 << moved_D);
+    CHECK(moved_z > preset);
+    CHECK(moved_D > preset);
+  }
 }
 
 TEST_CASE("rigs: frequencies are converged in the mesh", "[rotor][rigs]") {
