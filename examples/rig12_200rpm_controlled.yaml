@@ -8,7 +8,8 @@
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): 400 and 600 rpm settle into synchronous
-# full annular rub at about 16-25 N; 200 rpm does NOT: it ends in backward whirl (r_w -34).
+# full annular rub at about 25 N; 200 rpm does NOT settle: partial rub with impacts (24 N mean,
+# 1.4 kN peak in the last revolution).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (2 revolutions) after the load

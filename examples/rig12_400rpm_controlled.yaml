@@ -8,7 +8,8 @@
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub in the last
-# revolutions, 16 N mean (200 rpm: backward whirl; 600 rpm: synchronous full annular rub, 24 N).
+# revolutions, 25 N mean (200 rpm: partial rub with impacts; 600 rpm: synchronous full annular
+# rub, 25 N).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (4 revolutions) after the load

@@ -6,8 +6,8 @@
 # The ring is on the active auxiliary bearing (the five-body linkage with its two actuators,
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
-# rubsim (rotor/README.md "Controlled rub scenarios"): partial rub with impacts (28 N mean, 435 N
-# peak), i.e. rougher than the dry case, against [T]'s "smoother".
+# rubsim (rotor/README.md "Controlled rub scenarios"): partial rub with impacts (29 N mean, 515 N
+# peak in the last revolution), i.e. rougher than the dry case, against [T]'s "smoother".
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (5 revolutions) after the load

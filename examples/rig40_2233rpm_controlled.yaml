@@ -5,7 +5,7 @@
 # synchronous full annular rub with 20-120 N and the deflection below 0.16 mm.
 # Measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): NOT reproduced: the drive's 3rd harmonic
-# keeps the rotor near r_limit before the load, the cascade switches on and off (29 activations),
+# keeps the rotor near r_limit before the load, the cascade switches on and off (53 activations),
 # partial rub with impacts above the uncontrolled twin's.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
