@@ -53,4 +53,9 @@ if(RUBSIM_BUILD_TESTS)
                    -o ${studies_out}/rig40_runup.csv)
   set_tests_properties(example_runup_rig40_analysis PROPERTIES
                        FIXTURES_REQUIRED example_runup_rig40 TIMEOUT 120 LABELS example)
+  # ... and its controlled twin (the active auxiliary bearing, 6 s at dt = 2e-5 s).
+  add_test(NAME example_runup_rig40_controlled
+           COMMAND rubsim run ${studies}/rig40_runup_controlled.yaml
+                   -o ${studies_out}/rig40_runup_controlled.h5 --quiet)
+  set_tests_properties(example_runup_rig40_controlled PROPERTIES TIMEOUT 600 LABELS example)
 endif()

@@ -1,0 +1,26 @@
+# [T 4.1.3, Fig. 4.5]: the controlled twin of rig40_runup.yaml: the 40 mm rig sped up from 2080
+# to 2350 rpm and back in 6 s with the drive's 3rd speed harmonic on the big disk, the ring on the
+# active auxiliary bearing (elements/active_bearing.h) under the cascade at 5 kHz
+# (controller/cascade.h). [T]: the controller holds synchronous full annular rub through the
+# critical range, the contact force -65 %, and switches off when the range is crossed.
+# rubsim: docs/validation.md (the 40 mm rig's control is not reproduced, see there).
+options:
+  dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
+  t_end: 6.0
+  output_interval: 2.0e-4
+
+rub_scenario:
+  rig: 40mm                # [T appendix B]
+  speed: {unit: rpm, kind: table, t: [0.0, 3.0, 6.0], f: [2080, 2350, 2080]}
+  ring: {clearance: 0.3e-3}   # the ring is the active bearing's (below)
+  contact: {law: set-valued, friction: planar, mu: 0.2, e: 0.0, edge_planes: false}
+  drive: {k: 5000, d: 2}
+  excitations:
+    - {name: drive 3rd order, kind: synchronous-load, at: big-disk, t0: 0.0, force: 90, order: 3,
+       phase: 0, ramp: 0.5}
+  active_bearing:
+    control: cascade
+    law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]
+    T_c: 2.0e-4            # 5 kHz [T 3.4]
+    r_limit: 0.15e-3       # activation [T 2.5] [m]
+    f_perm: 20             # target contact force [T 2.103] [N]
