@@ -72,8 +72,9 @@ void add_run_command(CLI::App& app, RunArgs& args) {
   run->add_option("--dt", args.dt,
                   "time step [s], replaces options.dt (must divide options.output_interval)");
   run->add_option("--twin", args.twin,
-                  "result file of the uncontrolled twin: the summary adds peak and mean contact "
-                  "force and orbit radius of both runs and the reductions in percent");
+                  "result file of the uncontrolled twin: the summary adds the peak, mean and "
+                  "after-the-first-revolution peak contact force of both runs and the reductions "
+                  "in percent");
   run->add_option("--twin-from", args.twin_from,
                   "compare from this time [s] (default: the first contact of either run)");
   run->add_flag("-q,--quiet", args.quiet, "no progress lines and no summary");

@@ -63,7 +63,12 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
     K_q = o_.model.M * Eigen::Vector2d(gains_[0].k0, gains_[1].k0).asDiagonal();
   else
     for (int j = 0; j < 2; ++j) K_q(j, j) += o_.pid[static_cast<size_t>(j)].K_P;
-  yield_compliance_ = o_.model.J * K_q.inverse() * o_.model.J.transpose();
+  // A loop without static stiffness (a PID with K_P = 0 on a model without membranes) has no
+  // finite yield to compensate: (C21a) then acts as if off.
+  const bool invertible = std::abs(K_q.determinant()) > 1e-12 * K_q.squaredNorm();
+  yield_compliance_ = invertible
+                          ? Eigen::Matrix2d(o_.model.J * K_q.inverse() * o_.model.J.transpose())
+                          : Eigen::Matrix2d::Zero();
 }
 
 std::unique_ptr<ControllerState> CascadeController::make_state() const {
