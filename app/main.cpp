@@ -80,15 +80,11 @@ void add_run_command(CLI::App& app, RunArgs& args) {
   run->add_flag("-q,--quiet", args.quiet, "no progress lines and no summary");
 }
 
-/// The --twin lines of the run summary (RA4, app/rub_analysis.h).
-std::string twin_lines(const RunArgs& args, const rubsim::RunRubAnalysis& rub,
+/// The --twin lines of the run summary (RA4, app/rub_analysis.h): the run as written to `output`
+/// (observers/rotor_phase, the same history and spin angle as the twin's) against `twin`.
+std::string twin_lines(const RunArgs& args, const rubsim::rotor::RubHistory& twin,
                        const std::string& output) {
-  if (args.twin.empty()) return "";
-  if (!rub.active()) throw InputError("--twin: the scenario has no rotor-ring rub contact");
-  if (output.empty()) throw InputError("--twin: the run writes no output (output_interval: 0)");
-  // Both runs as written (observers/rotor_phase): the same history, the same spin angle.
   const rubsim::rotor::RubHistory run = rubsim::rotor_phase_from_h5(output);
-  const rubsim::rotor::RubHistory twin = rubsim::rotor_phase_from_h5(args.twin);
   auto first_contact = [](const rubsim::rotor::RubHistory& h) {
     for (size_t k = 0; k < h.t.size(); ++k)
       if (!h.la_N.empty() && h.la_N[k] > 0.0) return h.t[k];
@@ -116,9 +112,14 @@ int run_command(const RunArgs& args) {
     std::ofstream probe(output, std::ios::app | std::ios::binary);
     if (!probe) throw InputError("cannot write the output file '" + output + "'");
   }
-  if (!args.twin.empty()) {  // refuse a twin that is not a rub run's result before the run
+  // Rotor-ring models: rub state per revolution into observers/rub_state and the summary.
+  rubsim::RunRubAnalysis rub(model);
+  rubsim::rotor::RubHistory twin_history;  // --twin: read (and refused as bad input) before the run
+  if (!args.twin.empty()) {
+    if (!rub.active()) throw InputError("--twin: the scenario has no rotor-ring rub contact");
+    if (!writes) throw InputError("--twin: the run writes no output (output_interval: 0)");
     try {
-      (void)rubsim::rotor_phase_from_h5(args.twin);
+      twin_history = rubsim::rotor_phase_from_h5(args.twin);
     } catch (const std::exception& e) {
       throw InputError(std::string("--twin: ") + e.what());
     }
@@ -127,12 +128,10 @@ int run_command(const RunArgs& args) {
   rubsim::RunOptions run;
   run.output_path = writes ? output : "";
   run.progress = !args.quiet;
-  // Rotor-ring models: rub state per revolution into observers/rub_state and the summary.
-  rubsim::RunRubAnalysis rub(model);
   if (rub.active()) run.observer = rub.observer(run.observer);
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
   const std::string rub_summary = rub.finish(writes ? output : "");
-  const std::string twin = twin_lines(args, rub, writes ? output : "");
+  const std::string twin = args.twin.empty() ? "" : twin_lines(args, twin_history, output);
   if (!args.quiet) {
     std::string controllers;
     for (size_t c = 0; c < model.controllers.size(); ++c)

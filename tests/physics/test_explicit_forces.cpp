@@ -103,6 +103,21 @@ Eigen::Vector2d one_step(const Options& o, double q, double u) {
   return {data.q(0), data.u(0)};
 }
 
+/// Two free planar bodies joined by a spring (damping d) at offset points: the spring also turns
+/// them (a nonlinear system).
+void add_two_bodies_on_a_spring(ModelBuilder& b, double d) {
+  const int b1 = b.add_planar_body("one", 1.0, 0.01, {0.0, 0.0, 0.0}, {0.3, -0.2, 2.0});
+  const int b2 = b.add_planar_body("two", 3.0, 0.05, {0.6, 0.1, 0.3}, {-0.1, 0.4, -1.0});
+  SpringDamper s;
+  s.name = "link";
+  s.frame1 = b.add_frame("one-end", b1, {0.05, 0.0, 0.0});
+  s.frame2 = b.add_frame("two-end", b2, {-0.05, 0.02, 0.0});
+  s.k = 400.0;
+  s.d = d;
+  s.l0 = 0.5;
+  b.add_spring(s);
+}
+
 }  // namespace
 
 TEST_CASE("explicit forces: one step of a rigid oscillator is the closed-form matrix",
@@ -164,15 +179,7 @@ TEST_CASE("explicit forces: two free rigid bodies on a spring keep energy and mo
   auto build = [](ExplicitForcesAt at) {
     ModelBuilder b;
     b.options() = theta_options(2e-3, at);
-    const int b1 = b.add_planar_body("one", 1.0, 0.01, {0.0, 0.0, 0.0}, {0.3, -0.2, 2.0});
-    const int b2 = b.add_planar_body("two", 3.0, 0.05, {0.6, 0.1, 0.3}, {-0.1, 0.4, -1.0});
-    SpringDamper s;
-    s.name = "link";
-    s.frame1 = b.add_frame("one-end", b1, {0.05, 0.0, 0.0});
-    s.frame2 = b.add_frame("two-end", b2, {-0.05, 0.02, 0.0});
-    s.k = 400.0;
-    s.l0 = 0.5;
-    b.add_spring(s);
+    add_two_bodies_on_a_spring(b, 0.0);
     return b.build();
   };
   const long steps = 100000;  // 200 s, ~800 periods of the stretch mode
@@ -235,16 +242,7 @@ TEST_CASE(
     ModelBuilder b;
     b.options() = theta_options(2e-3, ExplicitForcesAt::kPredicted);
     b.options().integrator = integrator;
-    const int b1 = b.add_planar_body("one", 1.0, 0.01, {0.0, 0.0, 0.0}, {0.3, -0.2, 2.0});
-    const int b2 = b.add_planar_body("two", 3.0, 0.05, {0.6, 0.1, 0.3}, {-0.1, 0.4, -1.0});
-    SpringDamper s;
-    s.name = "link";
-    s.frame1 = b.add_frame("one-end", b1, {0.05, 0.0, 0.0});
-    s.frame2 = b.add_frame("two-end", b2, {-0.05, 0.02, 0.0});
-    s.k = 400.0;
-    s.d = 0.5;
-    s.l0 = 0.5;
-    b.add_spring(s);
+    add_two_bodies_on_a_spring(b, 0.5);
     const Model model = b.build();
     Data data = make_data(model);
     for (int k = 0; k < 1000; ++k) step(model, data);
