@@ -252,7 +252,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
 rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
   const MapReader m = top.sub("rub_scenario", "rub_scenario");
   m.allow({"case", "rig", "speed", "t_load", "ring", "contact", "drive", "excitations",
-           "active_bearing"},
+           "active_bearing", "reduction"},
           "a rub scenario");
   rotor::RubScenarioSpec spec;
   const bool preset = m.has("case");
@@ -339,6 +339,26 @@ rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
     positive(d, "k", "N m/rad", o.k_drive, true);
     o.d_drive = d.number("d", "N m s/rad", o.d_drive);
     positive(d, "d", "N m s/rad", o.d_drive, true);
+  }
+  if (m.has("reduction")) {
+    // The rotor in Craig-Bampton coordinates (rotor/linear_rotor.h (L2)): boundary nodes the
+    // magnetic-bearing and auxiliary-bearing disks, so only their node frames exist.
+    const MapReader r = m.sub("reduction");
+    r.allow({"method", "bending_modes", "torsion_modes"}, "the rotor reduction");
+    const std::string method = r.choice("method", {"none", "craig-bampton"}, "craig-bampton");
+    if (method == "none") {
+      if (r.has("bending_modes") || r.has("torsion_modes"))
+        r.fail_here("method: none takes no bending_modes or torsion_modes");
+      o.cb_bending = 0;
+    } else {
+      o.cb_bending = r.integer("bending_modes", 12);
+      if (o.cb_bending < 1)
+        r.fail("bending_modes", "", "must be >= 1 (fixed-interface modes per bending plane), got " +
+                                        std::to_string(o.cb_bending));
+      o.cb_torsion = r.integer("torsion_modes", o.cb_torsion);
+      if (o.cb_torsion < 0)
+        r.fail("torsion_modes", "", "must be >= 0, got " + std::to_string(o.cb_torsion));
+    }
   }
   if (m.has("excitations")) {
     spec.excitations.clear();

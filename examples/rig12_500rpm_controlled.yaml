@@ -11,7 +11,8 @@
 # below the gap from the second revolution on (yield compensation (C21a), docs/controller.md).
 # `rubsim run` this file with `--twin` naming the uncontrolled twin's result for the reductions.
 options:
-  dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
+  dt: 1.0e-4               # converged: mean and peak contact force within 2 % of dt / 4
+                           # (docs/benchmarks.md "Convergence of the rig scenarios"); T_c = 2 steps
   t_end: 1.6               # 0.6 s (5 revolutions) after the load
   output_interval: 2.0e-4  # the rig's 5 kHz
 
@@ -26,6 +27,7 @@ rub_scenario:
     mu: 0.5                # dry, as the uncontrolled twin
     e: 0.0
   drive: {k: 5000, d: 2}   # coupling c_K [N m/rad], d_K [N m s/rad] [T 2.68, 2.69]
+  reduction: {method: craig-bampton, bending_modes: 12, torsion_modes: 2}  # as the twin
   excitations:
     - {name: exciter, kind: synchronous-load, at: magnetic-bearing-disk, t0: 1.0, force: 50,
        order: 1, phase: 0, ramp: 0}   # 12 mm magnetic bearing: up to 55 N [T 3.2.2]

@@ -12,7 +12,9 @@
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12SynchronousLoad500rpm)
 # (rotor/rub_scenarios.h; every key is written out here so that it can be edited and swept).
 options:
-  dt: 1.0e-4               # half the rig's 5 kHz sample period [T 3.4]; the ring mount is implicit
+  dt: 1.25e-5              # converged: mean and peak contact force within 2 % of dt / 4
+                           # (docs/benchmarks.md "Convergence of the rig scenarios"); at 1e-4 the
+                           # whirl's mean force is 8.5 % high
   t_end: 1.6               # 0.6 s (5 revolutions) after the load
   output_interval: 2.0e-4  # the rig's 5 kHz: resolves the backward whirl for the rub state
 
@@ -34,6 +36,10 @@ rub_scenario:
     e: 0.0
     edge_planes: false     # true: the disk's edge planes too [T 5.4]
   drive: {k: 5000, d: 2}   # coupling c_K [N m/rad], d_K [N m s/rad] [T 2.68, 2.69]
+  reduction:               # Craig-Bampton (rotor/linear_rotor.h (L2)): 5 times cheaper steps, the
+    method: craig-bampton  # contact force within 0.05 % of the full FE model (docs/benchmarks.md)
+    bending_modes: 12      # fixed-interface modes per plane (12: the rig's frequencies, rotor/README.md)
+    torsion_modes: 2
   excitations:
     - {name: exciter, kind: synchronous-load, at: magnetic-bearing-disk, t0: 1.0, force: 50,
        order: 1, phase: 0, ramp: 0}   # 12 mm magnetic bearing: up to 55 N [T 3.2.2]

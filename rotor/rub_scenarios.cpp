@@ -50,6 +50,7 @@ RubScenarioSpec base_spec(double Omega, double mu, const RubScenarioOptions& s) 
   o.alpha = s.alpha;
   o.v_eps = s.v_eps;
   o.edge_planes = s.edge_planes;
+  o.cb_bending = s.cb_bending;
   o.options.dt = s.dt;
   o.options.t_end = s.t_end > 0.0 ? s.t_end : s.t_load + 0.6;
   if (o.options.t_end <= s.t_load)

@@ -89,6 +89,10 @@ struct RubScenarioOptions {
   double alpha = 0.0;   ///< Hunt-Crossley damping [s/m]
   double v_eps = 1e-3;  ///< smoothed Coulomb slip velocity [m/s]
   bool edge_planes = false;  ///< [T 5.4] contacts in the disk's edge planes too
+  /// > 0: the rotor as Craig-Bampton with this many fixed-interface modes per plane
+  /// (RigModelOptions::cb_bending; boundary nodes the magnetic- and auxiliary-bearing disks:
+  /// a pulse needs a node frame, so one on the big disk is refused); 0: full FE.
+  int cb_bending = 0;
 };
 
 /// How to sample a RubHistory from a run of the scenario.

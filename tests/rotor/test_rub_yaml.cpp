@@ -64,20 +64,27 @@ TEST_CASE("rub yaml: every example file is its C++ preset, step for step", "[rot
     INFO(name);
     const std::string path = kExamples + name + ".yaml";
     REQUIRE(std::filesystem::exists(path));
-    // Excitation moved to 0.02 s (the 40 mm case's ramp starts at 0 anyway), 800 steps.
+    // Excitation moved to 0.02 s (the 40 mm case's ramp starts at 0 anyway), 0.08 s.
     ScenarioOverrides over;
     over.t_end = 0.08;
     const Model yaml = parse_scenario(with_t0(slurp(path), "0.02"), path, over);
+    // The numerical choices are the file's (its step, output and reduction, fixed by the
+    // convergence study of docs/benchmarks.md); the model must be the preset's.
     rotor::RubScenarioOptions so;
     so.t_load = 0.02;
     so.t_end = 0.08;
+    so.dt = yaml.options.dt;
+    so.output_interval = yaml.options.output_interval;
+    so.cb_bending = name == "rig12_500rpm_uncontrolled" ? 12 : 0;  // `reduction:` of the file
     const rotor::RubScenario preset = rotor::make_rub_scenario(kind, so);
     const Model& cpp = preset.rig.model;
     REQUIRE(yaml.nq == cpp.nq);
     REQUIRE(yaml.bodies.size() == cpp.bodies.size());
     REQUIRE(yaml.contacts.size() == cpp.contacts.size());
-    CHECK(yaml.options.dt == cpp.options.dt);
-    CHECK(yaml.options.output_interval == cpp.options.output_interval);
+    // The same frames (a reduced rotor has only its boundary nodes'); the file adds `ground`.
+    REQUIRE(yaml.frames.size() == cpp.frames.size() + 1);
+    CHECK(yaml.frames.front().name == "ground");
+    for (std::size_t i = 0; i < cpp.frames.size(); ++i) CHECK(yaml.frames[i + 1].name == cpp.frames[i].name);
     Data a = make_data(yaml), b = make_data(cpp);
     bool touched = false;
     while (a.t < 0.08 - 1e-12) {
@@ -146,6 +153,22 @@ rub_scenario:
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "rig: 12mm", "case: rig12_500rpm"), "bad.yaml"),
                     StartsWith("bad.yaml:3:9: rub_scenario: case: expected one of "
                                "rig12_500rpm_uncontrolled"));
+  // The rotor reduction: modes >= 1, known keys, and no excitation on a node it removes.
+  const std::string reduced = replaced(good, "  excitations:", "  reduction: {bending_modes: 12}\n  excitations:");
+  REQUIRE_NOTHROW(parse_scenario(reduced, "bad.yaml"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(reduced, "bending_modes: 12", "bending_modes: 0"), "bad.yaml"),
+                    StartsWith("bad.yaml:7:30: rub_scenario: reduction: bending_modes: must be >= 1"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(reduced, "bending_modes: 12", "modes: 12"), "bad.yaml"),
+                    StartsWith("bad.yaml:7:15: rub_scenario: reduction: unknown key 'modes'"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(reduced, "bending_modes: 12", "method: none, bending_modes: 12"),
+                                   "bad.yaml"),
+                    Contains("method: none takes no bending_modes"));
+  // Spin-locked loads act through the rows of T (interior nodes too); a pulse needs a node frame.
+  REQUIRE_NOTHROW(parse_scenario(replaced(reduced, "at: magnetic-bearing-disk", "at: big-disk"), "bad.yaml"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(reduced, "kind: synchronous-load, at: magnetic-bearing-disk, t0: 1.0, force: 50",
+                                            "kind: pulse, at: big-disk, t0: 1.0, force: [500, 0], T: 2.0e-3"),
+                                   "bad.yaml"),
+                    Contains("rub_scenario") && Contains("node"));
   CHECK_THROWS_WITH(
       parse_scenario(replaced(good, "rub_scenario:", "rotor: {rig: 12mm}\nrub_scenario:"),
                      "bad.yaml"),

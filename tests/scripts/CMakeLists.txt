@@ -17,13 +17,13 @@ add_test(NAME scripts_run_ring_b
 set_tests_properties(scripts_run_ring_a scripts_run_ring_b PROPERTIES
                      FIXTURES_SETUP scripts_ring TIMEOUT 120 LABELS scripts)
 
-# The rub scenarios, short: 0.2 s after the load (about 6 s for the controlled run at dt 2e-5 s).
+# The rub scenarios, short: 0.45 s after the load (the backward whirl sets in about 0.2 s after it).
 add_test(NAME scripts_run_rub_uncontrolled
          COMMAND rubsim run ${PROJECT_SOURCE_DIR}/examples/rig12_500rpm_uncontrolled.yaml
-                 -o ${scripts_out}/rub_u.h5 --t-end 1.2 --quiet)
+                 -o ${scripts_out}/rub_u.h5 --t-end 1.45 --quiet)
 add_test(NAME scripts_run_rub_controlled
          COMMAND rubsim run ${PROJECT_SOURCE_DIR}/examples/rig12_500rpm_controlled.yaml
-                 -o ${scripts_out}/rub_c.h5 --t-end 1.2 --quiet)
+                 -o ${scripts_out}/rub_c.h5 --t-end 1.45 --quiet)
 add_test(NAME scripts_modal_rig12
          COMMAND rubsim modal ${PROJECT_SOURCE_DIR}/examples/rig12.yaml
                  -o ${scripts_out}/rig12_modal.h5 --quiet)

@@ -5,7 +5,7 @@ result files (CTest scripts_plot_compare).
     /usr/bin/python3 test_plots.py SCRIPTS_DIR RING_A.h5 RING_B.h5 RUB_U.h5 RUB_C.h5 MODAL.h5 OUT
 
 RING_A.h5 and RING_B.h5 are two runs of examples/disk_in_ring.yaml (contact `rub`, a planar disk
-in a ring); RUB_U.h5 and RUB_C.h5 short runs (to 1.2 s, the load at 1.0 s) of
+in a ring); RUB_U.h5 and RUB_C.h5 short runs (to 1.45 s, the load at 1.0 s) of
 examples/rig12_500rpm_uncontrolled.yaml and its controlled twin (a rub scenario: an FE rotor, the
 ring on its mount or on the active auxiliary bearing, the cascade controller); MODAL.h5 the output
 of `rubsim modal examples/rig12.yaml` (with its CSV table next to it). Checks:
