@@ -5,6 +5,8 @@
         [--node N | --body NAME [--columns X,Y] | --node-frame NAME] [--ring NAME]
         [--relative] [--clearance C] [--t-range A,B] [--versus time|speed]
         [--overlay OTHER.h5 --labels A,B] [--title TEXT] [--size W,H] [--dpi D] -o OUT.png
+    /usr/bin/python3 scripts/plot.py FL.h5 --what tracking --overlay PID.h5 --labels FL,PID
+        [--disturbed FL_D.h5,PID_D.h5] [--window W] [--t-range A,B] ... -o OUT.png
 
 WHAT is one of (several, comma-separated, give one PNG with a panel each)
   orbit       rotor orbit at the auxiliary bearing [mm] with the clearance circle: the rotor
@@ -28,6 +30,14 @@ WHAT is one of (several, comma-separated, give one PNG with a panel each)
               by scripts/plot_campbell.py) [T Tables 3.1, 3.2]
   energy      observers/energy: every column over time [J]
   solver      solver/data: contact-solver iterations over time
+  tracking    the tracking runs of [T 2.6.1] (controller/tools/tracking_circle; drawn alone):
+              RESULT and --overlay (e.g. FL and PID) in the first row, the files of
+              --disturbed (the same runs with the disturbance) in a second; per row the ring
+              centre's path against the target circle over the statistics window [mm], the
+              tracking errors e60 = x60,d - x60 and e61 over time [um], the actuator forces F60,
+              F61 and the disturbance [N] [T Figs. 2.13-2.20]; prints per file the `[tracking]`
+              line of the Catch2 test (rms and peak error per actuator, peak force over the last
+              --window seconds), computed from the file
 
 Columns are found by their `Column Label` text, never by position. The contact is links/NAME
 (default: links/rub, else the first circle-in-circle contact, else the first link whose data has
@@ -75,6 +85,7 @@ import plot_campbell  # noqa: E402
 
 WHATS = ("orbit", "force", "deflection", "phase", "ring", "rubstate", "campbell", "energy",
          "solver")
+WHATS = WHATS + ("tracking",)
 NODE_DOFS = 5          # q per FE node: u_x, u_y, beta_x, beta_y, phi (rotor/shaft.h)
 NODE_TOL = 1e-9        # [m] the ring point of the right node is fixed to round-off (~1e-16 m)
 STATE_COLOURS = ("#bdbdbd", "#fdae61", "#1a9641", "#d7191c", "#7b3294")  # codes 0..4
@@ -769,6 +780,130 @@ def draw_solver(ax, f, a, label, k):
     title(ax, "Contact solver", "solver/data")
 
 
+# ---------------------------------------------------------------------------------------------
+# The tracking runs of [T 2.6.1] (controller/tools/tracking_circle, tests/controller/tracking.h):
+# --what tracking, a figure of its own.
+
+TRACKING_WINDOW = 0.2    # [s] default statistics window: the last 0.2 s (10 periods), as the test
+TRACKING_PERIODS = 3     # periods of the 50 Hz circle drawn over time without --t-range
+TRACKING_PERIOD = 0.02   # [s]
+TRACKING_FORMAT = ("[tracking] %-34s rms e60 %6.2f um, e61 %6.2f um | peak e60 %6.2f um, "
+                   "e61 %6.2f um | peak F60 %6.1f N, F61 %6.1f N")  # test_cascade.cpp's line
+
+
+class TrackingFile:
+    """One tracking run: the columns of the figure and the statistics (TR3) of
+    tests/controller/tracking.h over the rows with t >= t_end - window (every row is a
+    controller sample; the row at t = 0 precedes the first one and is left out)."""
+
+    def __init__(self, f, window=None):
+        c = Series(f, "controllers/cascade")
+        sen = Series(f, "observers/sensors")
+        act = Series(f, "links/actuators")
+        self.file = f.filename
+        self.t = c.t
+        for s in (sen, act):
+            if len(s.t) != len(self.t) or not np.array_equal(s.t, self.t):
+                raise PlotError("%s: /%s/data and /controllers/cascade/data have different rows"
+                                % (self.file, s.group))
+        self.target = np.column_stack((c.col("r_a,d y"), c.col("r_a,d z")))
+        self.ring = np.column_stack((sen.col("ring y"), sen.col("ring z")))
+        self.e = np.column_stack((c.col("e60"), c.col("e61")))
+        self.F = np.column_stack((act.col("F60"), act.col("F61")))
+        self.dist = None
+        if "links/ring load" in f:
+            d = Series(f, "links/ring load")
+            self.dist = np.column_stack((d.col("F_y"), d.col("F_z")))
+        self.window = tracking_window(f, window)
+        t_end = float(f.attrs.get("t_end [s]", self.t[-1]))
+        self.in_window = (self.t >= t_end - self.window - 1e-12) & (self.t > 0.0)
+        if not self.in_window.any():
+            raise PlotError("%s: no row in the statistics window of the last %g s"
+                            % (self.file, self.window))
+        e, F = self.e[self.in_window], self.F[self.in_window]
+        self.rms = np.sqrt(np.mean(e ** 2, axis=0))
+        self.peak = np.max(np.abs(e), axis=0)
+        self.F_peak = np.max(np.abs(F), axis=0)
+        self.samples = int(self.in_window.sum())
+
+    def condition(self):
+        """'no disturbance' or 'N N rotating disturbance', as the test names its runs."""
+        if self.dist is None:
+            return "no disturbance"
+        return "%g N rotating disturbance" % round(float(np.max(np.hypot(*self.dist.T))), 6)
+
+    def line(self, label):
+        name = "%s, %s" % (label, self.condition())
+        return TRACKING_FORMAT % ((name,) + tuple(1e6 * self.rms) + tuple(1e6 * self.peak)
+                                  + tuple(self.F_peak))
+
+
+def tracking_window(f, given=None):
+    """The statistics window [s]: --window, else the run's own (`statistics window [s]` in the
+    root attribute `rubsim model`, written by tracking_circle), else 0.2 s."""
+    if given is not None:
+        return float(given)
+    described = text(f.attrs.get("rubsim model", ""))
+    m = re.search(r"statistics window \[s\]:\s*([-+0-9.eE]+)", described)
+    return float(m.group(1)) if m else TRACKING_WINDOW
+
+
+def draw_tracking(fig, rows, labels, a):
+    """rows: one list of result files per row; labels: one text per file of a row."""
+    axes = fig.subplots(len(rows), 4, squeeze=False)
+    for r, files in enumerate(rows):
+        ax_path, ax60, ax61, ax_F = axes[r]
+        condition = None
+        for k, (path, label) in enumerate(zip(files, labels)):
+            with open_h5(path) as f:
+                run = TrackingFile(f, a.window)
+            print(run.line(label))
+            condition = condition or run.condition()
+            w = run.in_window
+            if a.t_range is not None:
+                m = t_mask(run.t, a)
+            else:
+                m = run.t >= run.t[-1] - TRACKING_PERIODS * TRACKING_PERIOD - 1e-12
+            if k == 0:  # one period of the target: dashes that do not overlap
+                p = run.t >= run.t[-1] - TRACKING_PERIOD - 1e-12
+                ax_path.plot(_mm(run.target[p, 0]), _mm(run.target[p, 1]), "--", color="k",
+                             lw=0.8, label="target r_a,d")
+            ax_path.plot(_mm(run.ring[w, 0]), _mm(run.ring[w, 1]), "-", color=COLOURS[k],
+                         lw=0.7, label=label)
+            for j, ax in ((0, ax60), (1, ax61)):
+                ax.plot(run.t[m], 1e6 * run.e[m, j], "-", color=COLOURS[k], lw=0.8,
+                        label="%s: rms %.1f um, peak %.1f um" % (label, 1e6 * run.rms[j],
+                                                                1e6 * run.peak[j]))
+            ax_F.plot(run.t[m], run.F[m, 0], "--", color=COLOURS[k], lw=0.7,
+                      label="%s: F60 (peak %.0f N)" % (label, run.F_peak[0]))
+            ax_F.plot(run.t[m], run.F[m, 1], "-", color=COLOURS[k], lw=0.8,
+                      label="%s: F61 (peak %.0f N)" % (label, run.F_peak[1]))
+            if k == 0 and run.dist is not None:
+                ax_F.plot(run.t[m], run.dist[m, 0], ":", color="0.45", lw=0.8,
+                          label="disturbance F_y, F_z")
+                ax_F.plot(run.t[m], run.dist[m, 1], ":", color="0.45", lw=0.8)
+        detail = "%s; statistics: last %g s" % (condition, run.window)
+        ax_path.set_aspect("equal", adjustable="datalim")
+        ax_path.set_xlabel("ring centre y [mm]")
+        ax_path.set_ylabel("ring centre z [mm]")
+        title(ax_path, "Ring centre and target circle", "%s; last %g s" % (condition, run.window))
+        for j, ax in ((0, ax60), (1, ax61)):
+            ax.set_xlabel("time t [s]")
+            ax.set_ylabel("e%d = x%d,d - x%d [um]" % (60 + j, 60 + j, 60 + j))
+            title(ax, "Tracking error, actuator %d" % (60 + j), detail)
+            ax.axhline(0.0, color="k", lw=0.4)
+        ax_F.set_xlabel("time t [s]")
+        ax_F.set_ylabel("actuator force k_i,lin i [N]")
+        title(ax_F, "Actuator forces", detail)
+        ax_path.grid(True, lw=0.3)
+        ax_path.legend(loc="best", fontsize=6)
+        for ax, ncol in ((ax60, 1), (ax61, 1), (ax_F, 2)):  # the legend above the curves
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(lo, hi + 0.45 * (hi - lo))
+            ax.grid(True, lw=0.3)
+            ax.legend(loc="upper left", fontsize=6, ncol=ncol)
+
+
 DRAW = {"orbit": draw_orbit, "force": draw_force, "deflection": draw_deflection,
         "phase": draw_phase, "ring": draw_ring, "rubstate": draw_rubstate,
         "energy": draw_energy, "solver": draw_solver}
@@ -834,6 +969,11 @@ def main(argv=None):
     p.add_argument("--dpi", type=int, default=100)
     p.add_argument("--colors", type=int, default=0,
                    help="N > 0: store the PNG with a palette of N colours (smaller files)")
+    p.add_argument("--disturbed", help="tracking: A.h5[,B.h5], the second row (the runs with the "
+                                       "disturbance, in the order of the first)")
+    p.add_argument("--window", type=float,
+                   help="tracking: statistics over the last WINDOW seconds [s] (default: the "
+                        "run's own, else 0.2)")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     a = p.parse_args(argv)
     try:
@@ -853,7 +993,20 @@ def main(argv=None):
     try:
         if "campbell" in a.what and len(a.what) > 1:
             raise PlotError("campbell reads the output of `rubsim modal`: draw it alone")
+        if "tracking" in a.what and len(a.what) > 1:
+            raise PlotError("tracking is a figure of its own: draw it alone")
+        if a.disturbed and a.what != ["tracking"]:
+            raise PlotError("--disturbed belongs to --what tracking")
         fig = plt.figure(figsize=(w / a.dpi, h / a.dpi), dpi=a.dpi)
+        if a.what == ["tracking"]:
+            rows = [files]
+            if a.disturbed:
+                rows.append(a.disturbed.split(","))
+                if len(rows[1]) != len(files):
+                    raise PlotError("--disturbed needs %d files, as the first row (got '%s')"
+                                    % (len(files), a.disturbed))
+            draw_tracking(fig, rows, [x if x else "run" for x in labels], a)
+            a.what = []
         rows, cols = grid(len(a.what))
         for n, what in enumerate(a.what):
             ax = fig.add_subplot(rows, cols, n + 1)

@@ -41,6 +41,7 @@ BearingPlant make_bearing_plant(const BearingPlantOptions& o,
   b.options().dt = o.dt;
   b.options().t_end = o.t_end;
   b.options().output_interval = o.output_interval;
+  b.set_description(o.description);
   BearingPlant p;
   const control::BearingModel& m = o.plant;
   p.linkage = b.add_linear_body("linkage", sparse(m.M), sparse(m.D), sparse(m.C),

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "controller/bearing_model.h"
 #include "engine/model.h"
@@ -82,6 +83,8 @@ struct BearingPlantOptions {
   double noise_q = 0.0;  ///< std of the displacement probes [m]
   double noise_F = 0.0;  ///< std of the load washers [N]
   double latency = 0.0;  ///< latency of the displacement probes [s] (a multiple of dt)
+  /// Model::description: the root attribute `rubsim model` of the output file
+  std::string description;
 };
 
 struct BearingPlant {

@@ -1,9 +1,10 @@
 // The cascade controller (controller/cascade.h) in closed loop with the engine: the tracking runs
 // of [T 2.6.1] (a 50 Hz circle of 0.4 mm, with and without a rotating disturbance of contact
-// size; feedback linearisation against the PID of [T Table 2.3]), current saturation and stroke
-// limit, independence of the engine step, a full catch-rub-release cycle of a Jeffcott rotor in
-// the ring (FL and PID, the contact-force estimate against the engine's contact force), the
-// HDF5 columns, no allocation, and the build-time checks.
+// size; feedback linearisation against the PID of [T Table 2.3]; run by tracking.h, shared with
+// controller/tools/tracking_circle, which writes them to HDF5 for docs/validation.md), current
+// saturation and stroke limit, independence of the engine step, a full catch-rub-release cycle
+// of a Jeffcott rotor in the ring (FL and PID, the contact-force estimate against the engine's
+// contact force), the HDF5 columns, no allocation, and the build-time checks.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "engine/simulate.h"
 #include "engine/step.h"
 #include "tests/controller/bearing_plant.h"
+#include "tests/controller/tracking.h"
 #include "tests/support/malloc_counter.h"
 
 using namespace rubsim;
@@ -25,88 +27,46 @@ using namespace rubsim::control;
 
 namespace {
 
-constexpr double kW = 2.0 * M_PI * 50.0;  // [T Table 2.2]: 50 Hz
-constexpr double kR = 0.4e-3;             // 0.4 mm
+using test::tracking_circle;
+using test::TrackingStats;
 
-RingTarget circle(double t) {
-  const Eigen::Vector2d e(std::cos(kW * t), std::sin(kW * t)), e_t(-e(1), e(0));
-  return RingTarget{kR * e, kR * kW * e_t, -kR * kW * kW * e};
+/// The circle on the linkage stand-in (tests/controller/tracking.h), 0.3 s, statistics over the
+/// last 0.2 s (10 periods).
+TrackingStats track(ActuatorLaw law, double F_dist, double dt = 5e-5,
+                    const BearingModel& m = test::asymmetric_bearing_model(), double t_end = 0.3,
+                    const std::function<void(CascadeOptions&)>& tweak = {}) {
+  test::TrackingRun run;
+  run.law = law;
+  run.F_dist = F_dist;
+  run.dt = dt;
+  run.model = m;
+  run.t_end = t_end;
+  run.tweak = tweak;
+  return test::track(run);
 }
 
-struct Tracking {
-  Eigen::Vector2d rms = Eigen::Vector2d::Zero();        ///< RMS of e = q_d - q per actuator [m]
-  Eigen::Vector2d peak = Eigen::Vector2d::Zero();       ///< peak |e| [m]
-  Eigen::Vector2d F_peak = Eigen::Vector2d::Zero();     ///< peak |F| of the actuators [N]
-  Eigen::Vector2d amplitude = Eigen::Vector2d::Zero();  ///< peak |q_d| [m]
-  double i_peak = 0.0;
-  std::vector<double> i;  ///< i60, i61 at every sample
-};
-
-/// The circle on the linkage stand-in, 0.3 s, statistics over the last 0.2 s (10 periods).
-Tracking track(ActuatorLaw law, double F_dist, double dt = 5e-5,
-               const BearingModel& m = test::asymmetric_bearing_model(), double t_end = 0.3,
-               const std::function<void(CascadeOptions&)>& tweak = {}) {
-  CascadeOptions o;
-  o.model = m;
-  o.law = law;
-  o.prescribed_target = circle;
-  if (tweak) tweak(o);
-  auto controller = std::make_shared<CascadeController>(o);
-  test::BearingPlantOptions po;
-  po.plant = m;
-  po.dt = dt;
-  // A contact force on the ring points from its centre to the rotor: -e for the ring at +e.
-  if (F_dist > 0.0)
-    po.ring_load = [F_dist](double t) { return Eigen::Vector2d(-F_dist * circle(t).r / kR); };
-  const test::BearingPlant plant = test::make_bearing_plant(po, controller);
-  Data data = make_data(plant.model);
-  Tracking r;
-  long samples = 0, n = 0;
-  const long steps = std::lround(t_end / dt);
-  for (long s = 0; s < steps; ++s) {
-    step(plant.model, data);
-    const auto& st = static_cast<const CascadeState&>(*data.controllers[0].state);
-    if (st.samples == samples) continue;
-    samples = st.samples;
-    r.i.push_back(st.i(0));
-    r.i.push_back(st.i(1));
-    if (data.t < t_end - 0.2 - 1e-12) continue;
-    const Eigen::Vector2d e = st.q_d - st.q;
-    r.rms += e.cwiseAbs2();
-    r.peak = r.peak.cwiseMax(e.cwiseAbs());
-    r.F_peak = r.F_peak.cwiseMax((m.k_i_lin * st.i).cwiseAbs());
-    r.amplitude = r.amplitude.cwiseMax(st.q_d.cwiseAbs());
-    r.i_peak = std::max(r.i_peak, st.i.cwiseAbs().maxCoeff());
-    ++n;
-  }
-  r.rms = (r.rms / static_cast<double>(n)).cwiseSqrt();
-  return r;
-}
-
-void print(const char* what, const Tracking& r) {
-  std::printf(
-      "[tracking] %-34s rms e60 %6.2f um, e61 %6.2f um | peak e60 %6.2f um, e61 %6.2f um | peak "
-      "F60 %6.1f N, F61 %6.1f N\n",
-      what, r.rms(0) * 1e6, r.rms(1) * 1e6, r.peak(0) * 1e6, r.peak(1) * 1e6, r.F_peak(0),
-      r.F_peak(1));
+void print(const char* what, const TrackingStats& r) {
+  std::printf("%s\n", test::tracking_line(what, r).c_str());
 }
 
 }  // namespace
 
 TEST_CASE("tracking of a 50 Hz circle of 0.4 mm: FL equal on both actuators, PID worse on 61",
           "[controller][tracking]") {
-  const Tracking fl = track(ActuatorLaw::kFeedbackLinearisation, 0.0);
-  const Tracking pid = track(ActuatorLaw::kPid, 0.0);
-  const Tracking fl_d = track(ActuatorLaw::kFeedbackLinearisation, 50.0);
-  const Tracking pid_d = track(ActuatorLaw::kPid, 50.0);
+  const TrackingStats fl = track(ActuatorLaw::kFeedbackLinearisation, 0.0);
+  const TrackingStats pid = track(ActuatorLaw::kPid, 0.0);
+  const TrackingStats fl_d =
+      track(ActuatorLaw::kFeedbackLinearisation, test::kContactSizeDisturbance);
+  const TrackingStats pid_d = track(ActuatorLaw::kPid, test::kContactSizeDisturbance);
   print("FL, no disturbance", fl);
   print("PID, no disturbance", pid);
   print("FL, 50 N rotating disturbance", fl_d);
   print("PID, 50 N rotating disturbance", pid_d);
   const BearingModel m = test::asymmetric_bearing_model();
-  const Tracking fl_noff = track(ActuatorLaw::kFeedbackLinearisation, 0.0, 5e-5, m, 0.3,
-                                 [](CascadeOptions& o) { o.acceleration_feedforward = false; });
-  const Tracking fl_cont =
+  const TrackingStats fl_noff =
+      track(ActuatorLaw::kFeedbackLinearisation, 0.0, 5e-5, m, 0.3,
+            [](CascadeOptions& o) { o.acceleration_feedforward = false; });
+  const TrackingStats fl_cont =
       track(ActuatorLaw::kFeedbackLinearisation, 0.0, 5e-5, m, 0.3,
             [](CascadeOptions& o) { o.gain_design = GainDesign::kContinuous; });
   print("FL as [T 2.94], no q''_d feedforward", fl_noff);
@@ -120,7 +80,7 @@ TEST_CASE("tracking of a 50 Hz circle of 0.4 mm: FL equal on both actuators, PID
   // ... and far below the PID's; [T Fig. 2.13]: the PID does not match the target on actuator 61.
   CHECK(fl.rms.maxCoeff() < 0.5 * pid.rms.minCoeff());
   CHECK(pid.rms(1) > 2.0 * pid.rms(0));
-  CHECK(pid.rms(1) > 0.1 * kR);
+  CHECK(pid.rms(1) > 0.1 * test::kCircleRadius);
   // Without the acceleration feedforward (C9) the error is the (2.96) response: far larger.
   CHECK(fl_noff.rms.minCoeff() > 5.0 * fl.rms.maxCoeff());
   // With the disturbance both stay stable within the actuators' range; FL is better on 61.
@@ -132,9 +92,9 @@ TEST_CASE("tracking of a 50 Hz circle of 0.4 mm: FL equal on both actuators, PID
 
 TEST_CASE("controller outputs do not depend on the engine step for fixed T_c", "[controller][dt]") {
   // FL with the disturbance, dt = T_c / 2 and T_c / 10: the current commands sample by sample.
-  const Tracking a =
+  const TrackingStats a =
       track(ActuatorLaw::kFeedbackLinearisation, 50.0, 1e-4, test::asymmetric_bearing_model(), 0.1);
-  const Tracking b =
+  const TrackingStats b =
       track(ActuatorLaw::kFeedbackLinearisation, 50.0, 2e-5, test::asymmetric_bearing_model(), 0.1);
   REQUIRE(a.i.size() == b.i.size());
   double d = 0.0, peak = 0.0;
@@ -153,7 +113,7 @@ TEST_CASE("current saturation and stroke limit are respected and reported",
     m.i_max = 0.5;  // 95 N: below the 200 N the circle needs on actuator 61
     CascadeOptions o;
     o.model = m;
-    o.prescribed_target = circle;
+    o.prescribed_target = tracking_circle;
     auto controller = std::make_shared<CascadeController>(o);
     test::BearingPlantOptions po;
     po.plant = m;
@@ -180,7 +140,7 @@ TEST_CASE("current saturation and stroke limit are respected and reported",
     m.stroke = 0.3e-3;  // below the 0.4 mm circle
     CascadeOptions o;
     o.model = m;
-    o.prescribed_target = circle;
+    o.prescribed_target = tracking_circle;
     auto controller = std::make_shared<CascadeController>(o);
     test::BearingPlantOptions po;
     po.plant = m;

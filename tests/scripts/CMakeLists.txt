@@ -37,3 +37,12 @@ add_test(NAME scripts_plot_compare
                  ${scripts_out}/png)
 set_tests_properties(scripts_plot_compare PROPERTIES
                      FIXTURES_REQUIRED "scripts_ring;scripts_rub" TIMEOUT 600 LABELS scripts)
+
+# controller/tools/tracking_circle (the tracking runs of [T 2.6.1] to HDF5) and plot.py --what
+# tracking: the test runs the tool short itself (to 0.2 s, a second) and checks its printed
+# numbers against the files.
+add_test(NAME scripts_tracking
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tracking.py
+                 $<TARGET_FILE:tracking_circle> ${PROJECT_SOURCE_DIR}/scripts
+                 ${scripts_out}/tracking)
+set_tests_properties(scripts_tracking PROPERTIES TIMEOUT 300 LABELS "scripts;controller")
