@@ -13,8 +13,10 @@
 //           impact")                                                                [N]
 //   peak    the largest La_N / dt of one step: at an impact this is the percussion over dt,
 //           which grows without bound as dt -> 0, so it is printed, not a convergence figure
-// The step is converged where mean, peakS and peakS1 are within 2 % of the run at dt / 4
-// (docs/benchmarks.md "Convergence of the rig scenarios").
+// The step is converged where mean and peakS1 are within 2 % of the run at dt / 4 (docs/benchmarks.md
+// "Convergence of the rig scenarios"). peakS is printed with its deviation too; where it is set by
+// the first impact (the controlled catch) it depends on where the impact falls in the sample
+// period and the controller's sampling phase, and it does not settle as dt falls.
 //
 //   bench_rig [--t-end T] [--repeats N] [--cb MODES] [--only controlled|uncontrolled] [dt ...]
 //   defaults: 2.0 s, 3 runs, full FE rotor, both cases, dt = 1e-4 5e-5

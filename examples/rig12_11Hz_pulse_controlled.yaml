@@ -17,6 +17,7 @@ rub_scenario:
   ring: {clearance: 0.3e-3}   # [T 3]; the ring is the active bearing's (below)
   contact: {law: set-valued, friction: planar, mu: 0.5, e: 0.0, edge_planes: false}
   drive: {k: 5000, d: 2}
+  reduction: {method: craig-bampton, bending_modes: 12, torsion_modes: 2}  # as the twin
   excitations:
     - {name: pulse, kind: pulse, at: magnetic-bearing-disk, t0: 1.0, force: [300, 0], T: 5.0e-3}
   active_bearing:

@@ -13,7 +13,8 @@
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12RadialPulse11Hz).
 options:
-  dt: 1.0e-4
+  dt: 1.25e-5              # converged: contact force within 1 % of dt / 4 (docs/benchmarks.md
+                           # "Convergence of the rig scenarios"); at 1e-4 the whirl's mean is 7 % high
   t_end: 1.6
   output_interval: 2.0e-4
 
@@ -24,5 +25,6 @@ rub_scenario:
          arm: 0.04}
   contact: {law: set-valued, friction: planar, mu: 0.5, e: 0.0, edge_planes: false}
   drive: {k: 5000, d: 2}
+  reduction: {method: craig-bampton, bending_modes: 12, torsion_modes: 2}  # docs/scenario-format.md
   excitations:
     - {name: pulse, kind: pulse, at: magnetic-bearing-disk, t0: 1.0, force: [300, 0], T: 5.0e-3}

@@ -10,7 +10,8 @@
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12HammerImpact600rpm).
 options:
-  dt: 1.0e-4
+  dt: 1.25e-5              # converged: contact force within 1 % of dt / 4 (docs/benchmarks.md
+                           # "Convergence of the rig scenarios"); at 1e-4 the whirl's mean is 7 % high
   t_end: 1.6
   output_interval: 2.0e-4
 

@@ -75,7 +75,8 @@ TEST_CASE("rub yaml: every example file is its C++ preset, step for step", "[rot
     so.t_end = 0.08;
     so.dt = yaml.options.dt;
     so.output_interval = yaml.options.output_interval;
-    so.cb_bending = name == "rig12_500rpm_uncontrolled" ? 12 : 0;  // `reduction:` of the file
+    const bool reduced = name == "rig12_500rpm_uncontrolled" || name == "rig12_11Hz_pulse_uncontrolled";
+    so.cb_bending = reduced ? 12 : 0;  // the file's `reduction:`
     const rotor::RubScenario preset = rotor::make_rub_scenario(kind, so);
     const Model& cpp = preset.rig.model;
     REQUIRE(yaml.nq == cpp.nq);
