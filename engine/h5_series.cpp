@@ -11,6 +11,12 @@
 namespace rubsim {
 namespace {
 
+/// Hash slots of each dataset's raw-data chunk cache (HDF5's default; the cache holds 0 bytes).
+constexpr std::size_t kChunkCacheSlots = 521;
+/// Largest size of the file's metadata cache [bytes] (HDF5's default is 32 MiB; it starts at
+/// 2 MiB and grows only when its hit rate drops).
+constexpr std::size_t kMdcMax = std::size_t{4} << 20;
+
 // ---- HDF5 handles and errors --------------------------------------------------------------------
 
 /// Owns one HDF5 identifier and closes it with the matching H5*close function.
@@ -280,11 +286,27 @@ H5Writer::H5Writer(const std::string& path) : impl_(std::make_unique<Impl>()) {
   const Hid create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   w.group_create = Hid(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   const unsigned order = H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED;
+  // Memory bounded independently of the rows written (issue 7):
+  // - no raw-data chunk cache: the row buffers are the cache, a full buffer is written straight
+  //   to the file. It is set on the file, not per dataset, because H5Fstart_swmr_write reopens
+  //   every dataset with the default access list, which takes the file's setting: a dataset's
+  //   own H5Pset_chunk_cache is lost there, and HDF5's default cache (1 MiB per dataset) kept
+  //   every chunk written until it was full, about 1 MiB per series;
+  // - the metadata cache (object headers, the chunk index blocks) may not grow past kMdcMax.
+  H5AC_cache_config_t mdc;
+  mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
   if (!access.valid() || !create.valid() || !w.group_create.valid() ||
       H5Pset_libver_bounds(access.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST) < 0 ||
+      H5Pset_cache(access.get(), 0, kChunkCacheSlots, 0, 1.0) < 0 ||
+      H5Pget_mdc_config(access.get(), &mdc) < 0 ||
       H5Pset_link_creation_order(create.get(), order) < 0 ||
       H5Pset_link_creation_order(w.group_create.get(), order) < 0)
     fail(w.where() + ": cannot set up the file property lists");
+  mdc.max_size = std::min(mdc.max_size, kMdcMax);
+  mdc.initial_size = std::min(mdc.initial_size, mdc.max_size);
+  mdc.min_size = std::min(mdc.min_size, mdc.initial_size);
+  if (H5Pset_mdc_config(access.get(), &mdc) < 0)
+    fail(w.where() + ": cannot set up the metadata cache");
   w.file = Hid(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, create.get(), access.get()), H5Fclose);
   if (!w.file.valid()) fail(w.where() + ": cannot create the file");
   const Hid root = w.open_groups({}, 0, "/");
@@ -362,17 +384,14 @@ int H5Writer::add_series(const std::string& group_path, const std::string& descr
   const hsize_t chunk[2] = {chunk_rows, static_cast<hsize_t>(ncols)};
   const Hid space(H5Screate_simple(2, dims, max_dims), H5Sclose);
   const Hid create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  const Hid access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
-  if (!space.valid() || !create.valid() || !access.valid() ||
-      H5Pset_chunk(create.get(), 2, chunk) < 0 ||
-      H5Pset_chunk_cache(access.get(), 521, 2 * chunk_rows * row_bytes, 1.0) < 0)
+  if (!space.valid() || !create.valid() || H5Pset_chunk(create.get(), 2, chunk) < 0)
     fail(where + ": cannot set up the dataset property lists");
 
   Impl::Series s;
   s.group_path = group_path;
   s.dataset_path = absolute_path(names, names.size()) + "/data";
   s.dataset = Hid(H5Dcreate2(group.get(), "data", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                             create.get(), access.get()),
+                             create.get(), H5P_DEFAULT),  // chunk cache: the file's (none)
                   H5Dclose);
   if (!s.dataset.valid()) fail(where + ": cannot create dataset 'data'");
   write_string_array_attribute(s.dataset.get(), "Column Label", column_labels, where);  // (H3)

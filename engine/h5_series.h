@@ -24,6 +24,11 @@
 // series is added); it never allocates. A full buffer is written to the dataset
 // (H5Dset_extent + hyperslab H5Dwrite); flush() writes every buffer and calls H5Fflush.
 //
+// Memory does not grow with the rows written: the writer holds the row buffers and HDF5's
+// metadata cache (capped at 4 MiB). The datasets have no chunk cache (the row buffer is the
+// cache); it is set on the file because H5Fstart_swmr_write reopens every dataset with the
+// file's defaults, which loses a per-dataset H5Pset_chunk_cache.
+//
 // Knows nothing of Model or Data. Every error throws std::runtime_error naming the file, the
 // group and the quantity; HDF5's own error-stack printing is switched off.
 #pragma once

@@ -1,6 +1,7 @@
 // Tests of the HDF5 time-history writer (engine/h5_series.h): the h5plotserie layout (H1)-(H4),
 // buffering across many fills, a SWMR reader in another process during the run, the rows left
-// by a killed writer, no allocation in append(), and error messages that name the group.
+// by a killed writer, no allocation in append(), heap use independent of the rows written, and
+// error messages that name the group.
 //
 // Eigen's run-time no-malloc check guards the Eigen append overload (its eigen_assert throws
 // here, so the check also works with NDEBUG); a counting replacement of the global operator new
@@ -20,6 +21,7 @@
 #endif
 
 #include <hdf5.h>
+#include <malloc.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -444,6 +446,79 @@ TEST_CASE("H5Writer::append and flush do not allocate", "[h5][alloc]") {
   writer.close();
   require_rows(read_series(file.path, "objects/a"), 0, 2000);
   require_rows(read_series(file.path, "links/b"), 0, 2000);
+}
+
+// ---- memory independent of the rows written (issue 7) -------------------------------------------
+// glibc's mallinfo2() counts the bytes malloc has handed out and not got back (uordblks, plus
+// hblkhd for blocks it mmaps), in every arena: real growth, unlike the RSS, which also holds
+// memory freed but not returned to the system. AddressSanitizer replaces malloc, so the check
+// does not run there.
+
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define RUBSIM_HEAP_COUNTED 1
+#else
+#define RUBSIM_HEAP_COUNTED 0
+#endif
+
+namespace {
+/// Bytes of heap in use [B] (0 where it cannot be counted).
+double heap_in_use() {
+#if RUBSIM_HEAP_COUNTED
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+#else
+  return 0.0;
+#endif
+}
+}  // namespace
+
+TEST_CASE("H5Writer heap use does not grow with the rows written (SWMR)", "[h5][memory]") {
+  // Many small series, as in a rig's output: 24 series of 8 columns, 32-row buffers (chunks of
+  // 2 KiB), a flush every 100 rows. From 1000 to 11000 rows the writer writes 24 * 10000 * 64 B
+  // = 15.4 MB; a cache that kept what it wrote (HDF5's default 1 MiB chunk cache per dataset
+  // did, once H5Fstart_swmr_write had reopened the datasets) grows by all of it. What may grow
+  // is the chunk index (one address per chunk, 7500 chunks here, in the metadata cache capped
+  // at 4 MiB); measured 0.3 MB. Bound: 2 MB, 8 times below the regression.
+  constexpr int kSeries = 24, kColumns = 8, kBufferRows = 32, kFlushRows = 100;
+  constexpr int kWarmRows = 1000, kRows = 11000;
+  constexpr double kGrowthBound = 2.0e6;  // [B]
+  TempFile file("memory");
+  H5Writer writer(file.path);
+  std::vector<std::string> labels{"time"};
+  for (int c = 1; c < kColumns; ++c) labels.push_back("x" + std::to_string(c) + " [m]");
+  for (int k = 0; k < kSeries; ++k)
+    writer.add_series("objects/body" + std::to_string(k), "body", labels, kBufferRows);
+  const bool swmr = writer.start_swmr();
+  INFO("SWMR active: " << swmr << " " << writer.swmr_error());
+  std::vector<double> row(kColumns, 0.0);
+  auto write_rows = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      row[0] = i * 0.0009765625;
+      for (int c = 1; c < kColumns; ++c) row[static_cast<std::size_t>(c)] = std::sin(0.01 * i * c);
+      for (int k = 0; k < kSeries; ++k) writer.append(k, row.data(), kColumns);
+      if (i % kFlushRows == kFlushRows - 1) writer.flush();
+    }
+  };
+
+  write_rows(0, kWarmRows);
+  const double at_warm = heap_in_use();
+  write_rows(kWarmRows, kRows);
+  const double at_end = heap_in_use();
+  const double written = static_cast<double>(kSeries) * (kRows - kWarmRows) * kColumns * 8.0;
+  INFO("heap in use: " << at_warm << " B at " << kWarmRows << " rows, " << at_end << " B at "
+                       << kRows << " rows; " << written << " B written in between");
+  if (RUBSIM_HEAP_COUNTED) {
+    REQUIRE(at_warm > 0.0);  // the count is live
+    REQUIRE(at_end - at_warm < kGrowthBound);
+  } else {
+    WARN("heap not counted (no glibc mallinfo2, or AddressSanitizer)");
+  }
+
+  writer.close();
+  const Eigen::MatrixXd data = read_series(file.path, "objects/body" + std::to_string(kSeries - 1));
+  REQUIRE(data.rows() == kRows);
+  REQUIRE(data(kRows - 1, 0) == (kRows - 1) * 0.0009765625);
 }
 
 // ---- ownership ---------------------------------------------------------------------------------
