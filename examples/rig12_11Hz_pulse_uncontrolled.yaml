@@ -6,7 +6,7 @@
 # angle of the rotor centre (here observers/rotor_phase).
 #
 # rubsim with the rig parameters calibrated on the experiments [T 4.2.2, 4.2.5]: backward whirl
-# from the first revolution, -17.0 x the spin (187 Hz), about 3.9 kN: the regime of [T], forces of
+# from the first revolution, -16.9 x the spin (187 Hz), about 3.6 kN: the regime of [T], forces of
 # the experiments rather than of [T]'s basic simulation (which [T 6] says "is not able to
 # represent the dynamics of a real rotor system"); docs/rig-parameters.md. The pulse, 300 N for
 # 5 ms along x at the magnetic-bearing disk, is chosen ([T] gives neither amplitude nor duration).

@@ -7,7 +7,8 @@
 # the gap.
 #
 # rubsim (rotor/README.md "Controlled rub scenarios", docs/validation.md): synchronous full
-# annular rub after the catch, about 25 N against 2.8 kN mean uncontrolled, the rotor deflection
+# annular rub after the catch, about 25 N against 2.5 kN mean uncontrolled (41 N peak after the
+# first revolution in contact; 351 N at the catch, one step of 1e-4 s), the rotor deflection
 # below the gap from the second revolution on (yield compensation (C21a), docs/controller.md).
 # `rubsim run` this file with `--twin` naming the uncontrolled twin's result for the reductions.
 options:

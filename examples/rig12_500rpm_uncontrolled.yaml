@@ -6,8 +6,9 @@
 # deflection "extraordinary high" because the auxiliary bearing yields.
 #
 # rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"; rubsim run prints the rub state
-# and writes it to observers/rub_state): partial rub for one revolution, then backward whirl at
-# about -22.4 x the spin (187 Hz) with peak contact force about 4.4 kN, deflection 0.55 mm.
+# and writes it to observers/rub_state): partial rub for two revolutions, then backward whirl
+# at about -22.4 x the spin (187 Hz) with peak contact force about 4.0 kN (mean 3.5 kN in the last
+# revolution), deflection 0.52 mm.
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12SynchronousLoad500rpm)
 # (rotor/rub_scenarios.h; every key is written out here so that it can be edited and swept).

@@ -4,8 +4,8 @@
 # contact force is very high - up to 3200 N. The deflection of the rotor goes up to 0.5 mm."
 #
 # rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"): backward whirl from the first
-# revolution after the impact, about -18.7 x the spin (187 Hz), peak contact force about 4.1 kN,
-# deflection 0.53 mm. The hammer is a 2 ms rectangular pulse of 500 N along x (1 N s, a light
+# revolution after the impact, about -18.7 x the spin (187 Hz), peak contact force about 3.9 kN,
+# deflection 0.52 mm. The hammer is a 2 ms rectangular pulse of 500 N along x (1 N s, a light
 # hand-hammer tap; [T] gives no figure).
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12HammerImpact600rpm).
