@@ -4,9 +4,10 @@
 # bearing's 500 N synchronous load) at 1.0 s. [T]: uncontrolled partial rub up to 700 N; the
 # controller switches on a few milliseconds after the load and holds synchronous full annular rub,
 # the contact force reduced by 87 %.
-# rubsim: see docs/validation.md and rotor/README.md "Controlled rub scenarios" (the 40 mm rig's
-# control is not reproduced: the drive's 3rd harmonic keeps the rotor near r_limit before the load;
-# measured: 38 activations, partial rub with impacts, peak 18 kN against 846 N uncontrolled).
+# rubsim: NOT reproduced (see rig40_2233rpm_controlled.yaml). With r_limit = 0.15 mm below the
+# drive's 0.25-0.27 mm pre-load 3x orbit: 38 activations, peak 18.3 kN against 846 N. With
+# r_limit = 0.29 mm (no activation before the load, [T 2.5]): 7 activations, partial rub with
+# impacts, peak 8.69 kN, mean 95.3 N against 142 N uncontrolled (-33 %), deflection up to 0.32 mm.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (22 revolutions) after the unbalance
@@ -19,5 +20,5 @@ rub_scenario:
     control: cascade
     law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]
     T_c: 2.0e-4            # 5 kHz [T 3.4]
-    r_limit: 0.15e-3       # activation [T 2.5] [m]
+    r_limit: 0.29e-3       # activation [T 2.5] [m]: above the 0.267 mm pre-load 3x orbit
     f_perm: 20             # target contact force [T 2.103] [N]

@@ -3,7 +3,12 @@
 # active auxiliary bearing (elements/active_bearing.h) under the cascade at 5 kHz
 # (controller/cascade.h). [T]: the controller holds synchronous full annular rub through the
 # critical range, the contact force -65 %, and switches off when the range is crossed.
-# rubsim: docs/validation.md (the 40 mm rig's control is not reproduced, see there).
+# rubsim: docs/validation.md (the 40 mm rig's control is not reproduced, see there). r_limit is
+# 0.29 mm as in rig40_2233rpm_controlled.yaml (the drive's 3x orbit alone is 0.27 mm at 2233 rpm),
+# so the cascade switches on only where the orbit is about to touch the ring. Measured against
+# rig40_runup.yaml: r_limit 0.15 mm 80 activations, peak 18.5 kN, mean 96 N (-35 %); r_limit
+# 0.29 mm 35 activations, peak 10.9 kN, mean 53 N against 152 N (-65 %), partial rub with
+# impacts in 80 of 202 revolutions.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 6.0
@@ -22,5 +27,5 @@ rub_scenario:
     control: cascade
     law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]
     T_c: 2.0e-4            # 5 kHz [T 3.4]
-    r_limit: 0.15e-3       # activation [T 2.5] [m]
+    r_limit: 0.29e-3       # activation [T 2.5] [m]: above the pre-load 3x orbit
     f_perm: 20             # target contact force [T 2.103] [N]
