@@ -311,30 +311,38 @@ double spin_angle(const Model& model, const Data& data, const RubRecipe& recipe)
   return b.spin.integral(data.t);
 }
 
+RubSample rub_sample(const Model& m, const Data& d, const RubRecipe& recipe) {
+  const Eigen::Vector3d r = d.frames[static_cast<std::size_t>(recipe.disk_frame)].r -
+                            d.frames[static_cast<std::size_t>(recipe.ring_frame)].r;
+  RubSample s;
+  for (int c : recipe.contacts) {
+    const int row = m.contact_row[static_cast<std::size_t>(c)];
+    s.contact = s.contact || d.active[static_cast<std::size_t>(c)];
+    s.la_N += std::max(0.0, d.La(row) / m.options.dt);
+  }
+  for (const HuntCrossleyContact* hc : recipe.hunt_crossley) {
+    const HuntCrossleyState h = hc->state(m, d);
+    s.contact = s.contact || h.closed;
+    s.la_N += h.F_N;
+  }
+  s.t = d.t;
+  s.x = r.x();
+  s.y = r.y();
+  s.gamma = spin_angle(m, d, recipe);
+  return s;
+}
+
 std::function<void(const Model&, const Data&)> rub_recorder(const RubRecipe& recipe,
                                                             RubHistory& history) {
   history.delta0 = recipe.delta0;
   return [recipe, &history](const Model& m, const Data& d) {
-    const Eigen::Vector3d r = d.frames[static_cast<std::size_t>(recipe.disk_frame)].r -
-                              d.frames[static_cast<std::size_t>(recipe.ring_frame)].r;
-    bool closed = false;
-    double la = 0.0;
-    for (int c : recipe.contacts) {
-      const int row = m.contact_row[static_cast<std::size_t>(c)];
-      closed = closed || d.active[static_cast<std::size_t>(c)];
-      la += std::max(0.0, d.La(row) / m.options.dt);
-    }
-    for (const HuntCrossleyContact* hc : recipe.hunt_crossley) {
-      const HuntCrossleyState s = hc->state(m, d);
-      closed = closed || s.closed;
-      la += s.F_N;
-    }
-    history.t.push_back(d.t);
-    history.x.push_back(r.x());
-    history.y.push_back(r.y());
-    history.gamma.push_back(spin_angle(m, d, recipe));
-    history.contact.push_back(closed ? 1 : 0);
-    history.la_N.push_back(la);
+    const RubSample s = rub_sample(m, d, recipe);
+    history.t.push_back(s.t);
+    history.x.push_back(s.x);
+    history.y.push_back(s.y);
+    history.gamma.push_back(s.gamma);
+    history.contact.push_back(s.contact ? 1 : 0);
+    history.la_N.push_back(s.la_N);
   };
 }
 

@@ -155,6 +155,18 @@ bool find_rub_recipe(const Model& model, RubRecipe& recipe);
 /// the planar body's angle.
 double spin_angle(const Model& model, const Data& data, const RubRecipe& recipe);
 
+/// One sample of a rub history at data's time (what rub_recorder appends).
+struct RubSample {
+  double t = 0.0;           ///< [s]
+  double x = 0.0, y = 0.0;  ///< centre of the disk frame relative to the ring frame [m]
+  double gamma = 0.0;       ///< spin angle [rad] (spin_angle)
+  bool contact = false;     ///< any rub contact closed
+  double la_N = 0.0;        ///< normal force [N]: set-valued sum of La_N / dt, Hunt-Crossley F_N
+};
+
+/// The sample of data's state (for an online classification, rotor::RubClassifier).
+RubSample rub_sample(const Model& model, const Data& data, const RubRecipe& recipe);
+
 /// An observer for RunOptions::observer that appends one sample per output row to `history`
 /// (sets history.delta0): centre of the disk frame relative to the ring frame, spin angle,
 /// contact flag (any rub contact closed), normal force [N] (set-valued: sum of La_N / dt,

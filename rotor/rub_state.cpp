@@ -80,6 +80,128 @@ RubState classify_revolution(double contact_fraction, int impacts, double whirl_
   return RubState::kUnclassified;                                             // (RS9)
 }
 
+RubClassifier::RubClassifier(double delta0, const RubStateOptions& options,
+                             const RubInputs& inputs)
+    : o_(options), in_(inputs), delta0_(delta0) {
+  if (!(delta0 > 0.0) || !std::isfinite(delta0))
+    fail("clearance delta0 must be > 0 m, got " + num(delta0) + " m");
+  if (o_.min_samples_per_revolution < 2)
+    fail("options: min_samples_per_revolution must be >= 2, got " +
+         std::to_string(o_.min_samples_per_revolution));
+}
+
+void RubClassifier::push(double t, double x, double y, double spin, bool contact, double la_N) {
+  const std::size_t k = n_;
+  auto finite = [k](const char* name, double v) {
+    if (!std::isfinite(v)) fail(std::string(name) + "[" + std::to_string(k) + "] is not finite");
+  };
+  finite("t", t);
+  finite("x", x);
+  finite("y", y);
+  finite(in_.spin_speed ? "Omega" : "gamma", spin);
+  if (in_.forces) finite("la_N", la_N);
+  if (k > 0 && !(t > t_))
+    fail("t must increase strictly, t[" + std::to_string(k) + "] = " + num(t) + " s after " +
+         num(t_) + " s");
+  if (in_.forces && la_N < 0.0)
+    fail("normal force la_N[" + std::to_string(k) + "] must be >= 0 N, got " + num(la_N) + " N");
+  // (RS2) spin angle
+  double gamma = spin;
+  if (in_.spin_speed) gamma = k == 0 ? 0.0 : gamma_ + 0.5 * (Omega_ + spin) * (t - t_);
+  if (k == 0) {
+    gamma0_ = gamma;
+  } else {
+    // The direction of the spin: that of its first change (the history's, if monotonic).
+    if (!direction_known_ && gamma != gamma0_) {
+      direction_ = gamma >= gamma0_ ? 1.0 : -1.0;
+      direction_known_ = true;
+    }
+    if (direction_ * (gamma - gamma_) < 0.0)
+      fail("spin angle must be monotonic, gamma[" + std::to_string(k) + "] = " + num(gamma) +
+           " rad turns back from " + num(gamma_) + " rad");
+  }
+  const bool closed = in_.contact_flags ? contact : la_N > o_.contact_force_threshold;
+  const double f = in_.forces ? la_N : 0.0;
+  // (RS1) phase angle of the rotor centre, unwrapped
+  const double wrapped = std::atan2(y, x);
+  const double psi = k == 0 ? wrapped : psi_ + wrap(wrapped - psi_);
+  // (RS3) revolution of sample k
+  const long j = static_cast<long>(
+      std::floor((direction_ * (gamma - gamma0_) + o_.revolution_tolerance) / kTwoPi));
+  if (k > 0) {
+    // (RS4) sample k - 1 stands for [t_{k-1}, t_k) of the open revolution
+    const double dt = t - t_;
+    const double radius = std::hypot(x_, y_);
+    impulse_ += f_ * dt;
+    radius_time_ += radius * dt;
+    open_.peak_force = std::max(open_.peak_force, f_);
+    open_.max_radius = std::max(open_.max_radius, radius);
+    if (closed_) {
+      contact_time_ += dt;
+      contact_impulse_ += f_ * dt;
+      if (k - 1 > 0 && !closed_before_) ++open_.impacts;
+    }
+  }
+  if (k == 0 || j != j_) {
+    if (k > 0) {
+      // sample k closes revolution j_, samples [a_, k)
+      if (static_cast<int>(k - a_) < o_.min_samples_per_revolution)
+        fail("revolution " + std::to_string(j_) + " has " + std::to_string(k - a_) +
+             " samples, fewer than min_samples_per_revolution = " +
+             std::to_string(o_.min_samples_per_revolution) + " (sample the spin more finely)");
+      RevolutionStats r = open_;
+      r.index = static_cast<int>(j_);
+      r.first_sample = static_cast<int>(a_);
+      r.end_sample = static_cast<int>(k);
+      r.t_begin = t_a_;
+      r.t_end = t;
+      const double T = r.t_end - r.t_begin;
+      r.contact_fraction = contact_time_ / T;
+      r.mean_force = impulse_ / T;
+      r.mean_contact_force = contact_time_ > 0.0 ? contact_impulse_ / contact_time_ : 0.0;
+      r.mean_radius = radius_time_ / T;
+      r.max_radius_ratio = r.max_radius / delta0_;
+      r.whirl_angle = psi - psi_a_;
+      r.spin_angle = gamma - gamma_a_;
+      r.whirl_ratio = r.whirl_angle / r.spin_angle;
+      r.whirl = std::abs(r.whirl_ratio) < o_.stationary_ratio ? WhirlDirection::kNone
+                : r.whirl_ratio > 0.0                         ? WhirlDirection::kForward
+                                                              : WhirlDirection::kBackward;
+      // (RS5)-(RS9)
+      r.state = classify_revolution(r.contact_fraction, r.impacts, r.whirl_ratio, o_);
+      revolutions_.push_back(r);
+    }
+    // sample k opens revolution j
+    j_ = j;
+    a_ = k;
+    t_a_ = t;
+    psi_a_ = psi;
+    gamma_a_ = gamma;
+    open_ = RevolutionStats{};
+    contact_time_ = impulse_ = contact_impulse_ = radius_time_ = 0.0;
+  }
+  closed_before_ = closed_;
+  closed_ = closed;
+  t_ = t;
+  x_ = x;
+  y_ = y;
+  f_ = f;
+  Omega_ = spin;
+  psi_ = psi;
+  psi_wrapped_ = wrapped;
+  gamma_ = gamma;
+  ++n_;
+}
+
+RubSummary RubClassifier::summary() const { return summarize(revolutions_); }
+
+RubClassification RubClassifier::result() const {
+  RubClassification out;
+  out.revolutions = revolutions_;
+  out.summary = summarize(revolutions_);
+  return out;
+}
+
 RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
   // Validation: sizes, finiteness, monotonic time and spin.
   const size_t n = h.t.size();
@@ -116,83 +238,48 @@ RubClassification classify_rub(const RubHistory& h, const RubStateOptions& o) {
     fail("options: min_samples_per_revolution must be >= 2, got " +
          std::to_string(o.min_samples_per_revolution));
 
-  RubClassification out;
-  // (RS2) spin angle
-  out.gamma = h.gamma;
-  if (out.gamma.empty()) {
-    out.gamma.assign(n, 0.0);
-    for (size_t k = 1; k < n; ++k)
-      out.gamma[k] = out.gamma[k - 1] + 0.5 * (h.Omega[k - 1] + h.Omega[k]) * (h.t[k] - h.t[k - 1]);
-  }
-  const std::vector<double>& gamma = out.gamma;
-  const double direction = gamma[n - 1] >= gamma[0] ? 1.0 : -1.0;
-  for (size_t k = 1; k < n; ++k)
-    if (direction * (gamma[k] - gamma[k - 1]) < 0.0)
-      fail("spin angle must be monotonic, gamma[" + std::to_string(k) + "] = " + num(gamma[k]) +
-           " rad turns back from " + num(gamma[k - 1]) + " rad");
-  // (RS1) phase angle of the rotor centre
-  out.phase = phase_angle(h.x, h.y);
-  out.phase_unwrapped = unwrapped_phase_angle(h.x, h.y);
-  const std::vector<double>& psi = out.phase_unwrapped;
-
-  auto closed = [&](size_t k) {
-    return h.contact.empty() ? h.la_N[k] > o.contact_force_threshold : h.contact[k] != 0;
-  };
-  auto force = [&](size_t k) { return h.la_N.empty() ? 0.0 : h.la_N[k]; };
-  // (RS3) revolution index of each sample
-  auto revolution = [&](size_t k) {
-    return static_cast<long>(
-        std::floor((direction * (gamma[k] - gamma[0]) + o.revolution_tolerance) / kTwoPi));
-  };
-
-  size_t a = 0;  // first sample of the current revolution
-  while (a < n) {
-    const long j = revolution(a);
-    size_t b = a + 1;
-    while (b < n && revolution(b) == j) ++b;
-    if (b >= n) break;  // incomplete last revolution
-    if (static_cast<int>(b - a) < o.min_samples_per_revolution)
-      fail("revolution " + std::to_string(j) + " has " + std::to_string(b - a) +
-           " samples, fewer than min_samples_per_revolution = " +
-           std::to_string(o.min_samples_per_revolution) + " (sample the spin more finely)");
-    // (RS4) figures of revolution j, samples [a, b), closed by sample b
-    RevolutionStats r;
-    r.index = static_cast<int>(j);
-    r.first_sample = static_cast<int>(a);
-    r.end_sample = static_cast<int>(b);
-    r.t_begin = h.t[a];
-    r.t_end = h.t[b];
-    const double T = r.t_end - r.t_begin;
-    double contact_time = 0.0, impulse = 0.0, contact_impulse = 0.0, radius_time = 0.0;
-    for (size_t k = a; k < b; ++k) {
-      const double dt = h.t[k + 1] - h.t[k];
-      const double radius = std::hypot(h.x[k], h.y[k]);
-      const double f = force(k);
-      impulse += f * dt;
-      radius_time += radius * dt;
-      r.peak_force = std::max(r.peak_force, f);
-      r.max_radius = std::max(r.max_radius, radius);
-      if (closed(k)) {
-        contact_time += dt;
-        contact_impulse += f * dt;
-        if (k > 0 && !closed(k - 1)) ++r.impacts;
-      }
+  // (RS2) the spin angle must keep the direction of the whole history
+  if (h.gamma.empty()) {
+    auto step = [&](size_t k) {
+      return 0.5 * (h.Omega[k - 1] + h.Omega[k]) * (h.t[k] - h.t[k - 1]);
+    };
+    double total = 0.0;
+    for (size_t k = 1; k < n; ++k) total += step(k);
+    const double direction = total >= 0.0 ? 1.0 : -1.0;
+    double gamma = 0.0;
+    for (size_t k = 1; k < n; ++k) {
+      const double previous = gamma;
+      gamma += step(k);
+      if (direction * (gamma - previous) < 0.0)
+        fail("spin angle must be monotonic, gamma[" + std::to_string(k) + "] = " + num(gamma) +
+             " rad turns back from " + num(previous) + " rad");
     }
-    r.contact_fraction = contact_time / T;
-    r.mean_force = impulse / T;
-    r.mean_contact_force = contact_time > 0.0 ? contact_impulse / contact_time : 0.0;
-    r.mean_radius = radius_time / T;
-    r.max_radius_ratio = r.max_radius / h.delta0;
-    r.whirl_angle = psi[b] - psi[a];
-    r.spin_angle = gamma[b] - gamma[a];
-    r.whirl_ratio = r.whirl_angle / r.spin_angle;
-    r.whirl = std::abs(r.whirl_ratio) < o.stationary_ratio ? WhirlDirection::kNone
-              : r.whirl_ratio > 0.0                        ? WhirlDirection::kForward
-                                                           : WhirlDirection::kBackward;
-    r.state = classify_revolution(r.contact_fraction, r.impacts, r.whirl_ratio, o);  // (RS5)-(RS9)
-    out.revolutions.push_back(r);
-    a = b;
+  } else {
+    const double direction = h.gamma[n - 1] >= h.gamma[0] ? 1.0 : -1.0;
+    for (size_t k = 1; k < n; ++k)
+      if (direction * (h.gamma[k] - h.gamma[k - 1]) < 0.0)
+        fail("spin angle must be monotonic, gamma[" + std::to_string(k) + "] = " +
+             num(h.gamma[k]) + " rad turns back from " + num(h.gamma[k - 1]) + " rad");
   }
+
+  // (RS1)-(RS10) the online classifier, fed sample by sample
+  RubInputs inputs;
+  inputs.spin_speed = h.gamma.empty();
+  inputs.contact_flags = !h.contact.empty();
+  inputs.forces = !h.la_N.empty();
+  RubClassifier classifier(h.delta0, o, inputs);
+  RubClassification out;
+  out.phase.reserve(n);
+  out.phase_unwrapped.reserve(n);
+  out.gamma.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    classifier.push(h.t[k], h.x[k], h.y[k], inputs.spin_speed ? h.Omega[k] : h.gamma[k],
+                    inputs.contact_flags && h.contact[k] != 0, inputs.forces ? h.la_N[k] : 0.0);
+    out.phase.push_back(classifier.phase());
+    out.phase_unwrapped.push_back(classifier.phase_unwrapped());
+    out.gamma.push_back(classifier.gamma());
+  }
+  out.revolutions = classifier.revolutions();
   out.summary = summarize(out.revolutions);
   return out;
 }

@@ -34,12 +34,17 @@
 //         contact), final state (last complete revolution), peak force and time-mean force over
 //         the classified revolutions, total impacts.
 //
+// Online: RubClassifier takes the samples one at a time and keeps only the previous sample, the
+// open revolution's running sums and the closed revolutions (O(revolutions) memory, independent of
+// the number of samples); classify_rub feeds it the whole history, so both give the same figures.
+//
 // The whirl ratio rests on the unwrapped phase (RS1): the sampling must resolve the whirl, less
 // than pi of orbit angle between samples (more than 2 |r_w| samples per revolution; rolling
 // backward whirl has |r_w| = R_d / delta0, e.g. 20 and more).
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -150,6 +155,64 @@ RubState classify_revolution(double contact_fraction, int impacts, double whirl_
 /// non-positive clearance, negative forces, or fewer than min_samples_per_revolution samples in a
 /// revolution.
 RubClassification classify_rub(const RubHistory& history, const RubStateOptions& options = {});
+
+/// Which inputs a RubClassifier gets per sample (the optional vectors of a RubHistory).
+struct RubInputs {
+  bool spin_speed = false;    ///< push()'s spin is Omega [rad/s] (RS2); false: gamma [rad]
+  bool contact_flags = true;  ///< push()'s contact flag is given; false: la_N > threshold
+  bool forces = true;         ///< push()'s la_N is given; false: no force record (0 N)
+};
+
+/// (RS1)-(RS10) online: one sample at a time, in time order. Keeps the previous sample, the open
+/// revolution's running sums and the closed revolutions' figures; memory does not grow with the
+/// number of samples, only with the revolutions. The figures are those of classify_rub on the
+/// same samples (classify_rub feeds this class).
+class RubClassifier {
+ public:
+  /// Throws std::invalid_argument for a non-positive clearance delta0 [m] or
+  /// min_samples_per_revolution < 2.
+  explicit RubClassifier(double delta0, const RubStateOptions& options = {},
+                         const RubInputs& inputs = {});
+  /// Sample k: time t [s], rotor centre (x, y) [m], spin angle gamma [rad] (or speed Omega
+  /// [rad/s], inputs.spin_speed), contact flag (ignored without inputs.contact_flags), normal
+  /// force la_N [N] (ignored without inputs.forces). Closes the open revolution when the sample
+  /// opens the next (RS3). Throws std::invalid_argument naming the quantity and the sample for a
+  /// non-finite value, a time not after the previous, a spin angle turning back, a negative force,
+  /// or a closed revolution with fewer than min_samples_per_revolution samples; the classifier is
+  /// then unusable.
+  void push(double t, double x, double y, double spin, bool contact, double la_N);
+  /// Samples pushed.
+  std::size_t samples() const { return n_; }
+  /// (RS1) of the last sample: psi in (-pi, pi] and unwrapped [rad]; (RS2) its spin angle [rad].
+  double phase() const { return psi_wrapped_; }
+  double phase_unwrapped() const { return psi_; }
+  double gamma() const { return gamma_; }
+  /// The complete revolutions so far (RS4).
+  const std::vector<RevolutionStats>& revolutions() const { return revolutions_; }
+  /// (RS10) of the complete revolutions so far.
+  RubSummary summary() const;
+  /// revolutions() and summary(); the per-sample vectors (phase, gamma) stay empty.
+  RubClassification result() const;
+
+ private:
+  RubStateOptions o_;
+  RubInputs in_;
+  double delta0_;
+  std::size_t n_ = 0;  // samples pushed
+  // previous sample (k - 1)
+  double t_ = 0.0, x_ = 0.0, y_ = 0.0, f_ = 0.0, Omega_ = 0.0;
+  bool closed_ = false, closed_before_ = false;  // c_{k-1}, c_{k-2}
+  double psi_ = 0.0, psi_wrapped_ = 0.0, gamma_ = 0.0;
+  double gamma0_ = 0.0, direction_ = 1.0;
+  bool direction_known_ = false;
+  // open revolution j (RS3): samples [a, k), running sums of (RS4)
+  long j_ = 0;
+  std::size_t a_ = 0;
+  double t_a_ = 0.0, psi_a_ = 0.0, gamma_a_ = 0.0;
+  RevolutionStats open_;
+  double contact_time_ = 0.0, impulse_ = 0.0, contact_impulse_ = 0.0, radius_time_ = 0.0;
+  std::vector<RevolutionStats> revolutions_;
+};
 
 /// (RS10) summary of classified revolutions.
 RubSummary summarize(const std::vector<RevolutionStats>& revolutions);

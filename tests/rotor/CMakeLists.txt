@@ -12,6 +12,9 @@ rubsim_add_test(test_rotor_element
 # Rub-state classification: the kernel on synthetic orbits, and classified simulations.
 rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_sim.cpp
                 LIBS rubsim_rotor rubsim_contacts rubsim_elements)
+# The online rub-state classifier against the batch one on a scenario history; its flat heap.
+rubsim_add_test(test_rotor_rub_state_online SOURCES test_rub_state_online.cpp
+                LIBS rubsim_rotor_element)
 # Uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), short CI variants.
 rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp test_rub_edges.cpp
                 LIBS rubsim_rotor_element)
