@@ -1,10 +1,12 @@
 // Steps per second of the time stepper on contact-rich models (issue 2's core benchmark):
 // a column of 50 resting balls (50 frictional contacts, one Gauss-Seidel-coupled chain) and a
-// chain of 20 links on revolute joints falling onto the floor (20 joints + 20 contacts).
+// chain of 20 links on revolute joints falling onto the floor (20 joints + 20 contacts); and the
+// per-step fixed cost on the 2-DOF Jeffcott rotor rubbing in a ring (BM_JeffcottRub).
 // Run: build/bench/bench_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "engine/data.h"
+#include "engine/model_builder.h"
 #include "engine/step.h"
 #include "tests/support/models.h"
 
@@ -44,6 +46,51 @@ void BM_LinkChain20(benchmark::State& state) {
   run_steps(state, model, 2000);
 }
 BENCHMARK(BM_LinkChain20);
+
+// The per-step fixed cost on a tiny model (decision 0005): the Jeffcott rotor of the Siconos peer
+// case (C3), forward synchronous full annular rub (bench/siconos/peer_cases.h): one spinning
+// 2-DOF linear body, one frictional circle-in-circle contact, a load rotating with the spin.
+void BM_JeffcottRub(benchmark::State& state) {
+  ModelBuilder b;
+  b.options().dt = 1e-4;
+  b.options().output_interval = 0.0;
+  b.options().prox.tol_fclib = 1e-8;  // as bench_siconos
+  const double delta = 1e-3, R = 0.05, Omega = 50.0;
+  Eigen::SparseMatrix<double> M(2, 2), D(2, 2), K(2, 2);
+  for (int i = 0; i < 2; ++i) {
+    M.insert(i, i) = 1.0;  // [kg]
+    D.insert(i, i) = 2.0;  // [N s/m]
+    K.insert(i, i) = 1e4;  // [N/m]
+  }
+  const int body =
+      b.add_linear_body("disk", M, D, K, Eigen::Vector2d::Zero(), Eigen::Vector2d(delta, 0.0),
+                        Eigen::Vector2d(0.0, Omega * delta));
+  TimeFunction spin;
+  spin.a = Omega;
+  b.set_spin(body, spin, {}, {}, {});
+  Contact rub;
+  rub.name = "rub";
+  rub.kind = ContactKind::kCircleInCircle;
+  rub.frame1 = b.add_node_frame("disk-centre", body, Eigen::Vector3d::Zero(), {{0, 1, -1}},
+                                {{-1, -1, -1}}, true);
+  rub.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
+  rub.radius1 = R;
+  rub.radius2 = R + delta;
+  rub.friction = FrictionKind::kPlanar;
+  rub.mu = 0.2;
+  b.add_contact(rub);
+  ExternalLoad load;
+  load.name = "load";
+  load.frame = rub.frame1;
+  load.F0 = {30.0, 0.0, 0.0};
+  load.rotating = true;
+  load.Omega_F = Omega;
+  load.phase_F = 0.3;
+  b.add_load(load);
+  const Model model = b.build();
+  run_steps(state, model, 1000);
+}
+BENCHMARK(BM_JeffcottRub);
 
 }  // namespace
 

@@ -54,6 +54,23 @@ ContactGeometry sphere_sphere(const Eigen::Vector3d& c1, double R1, const Eigen:
   return geo;
 }
 
+double sphere_plane_gap(const Eigen::Vector3d& p, double R_s, const Eigen::Vector3d& r_P,
+                        const Eigen::Vector3d& n_P) {
+  return n_P.dot(p - r_P) - R_s;  // (K1)
+}
+
+double circle_in_circle_gap(const Eigen::Vector3d& c_d, double R_d, const Eigen::Vector3d& c_r,
+                            double R_r, const Eigen::Vector3d& a) {
+  Eigen::Vector3d d = c_d - c_r;
+  d -= a.dot(d) * a;
+  return R_r - R_d - d.norm();  // (K2)
+}
+
+double sphere_sphere_gap(const Eigen::Vector3d& c1, double R1, const Eigen::Vector3d& c2,
+                         double R2) {
+  return (c1 - c2).norm() - R1 - R2;  // (K4)
+}
+
 void planar_tangents(const Eigen::Vector3d& a, ContactGeometry& geometry) {
   geometry.t1 = a.cross(geometry.n).normalized();  // (K3)
   geometry.t2 = a;

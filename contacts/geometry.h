@@ -45,6 +45,15 @@ ContactGeometry circle_in_circle(const Eigen::Vector3d& c_d, double R_d, const E
 ContactGeometry sphere_sphere(const Eigen::Vector3d& c1, double R1, const Eigen::Vector3d& c2,
                               double R2, const Eigen::Vector3d& n_default);
 
+/// (K1), (K2), (K4): the gap g_N alone, by the same operations as the kernels above (the same
+/// number), for callers that need no normal, points or tangents (the position correction (S9)).
+double sphere_plane_gap(const Eigen::Vector3d& p, double R_s, const Eigen::Vector3d& r_P,
+                        const Eigen::Vector3d& n_P);
+double circle_in_circle_gap(const Eigen::Vector3d& c_d, double R_d, const Eigen::Vector3d& c_r,
+                            double R_r, const Eigen::Vector3d& a);
+double sphere_sphere_gap(const Eigen::Vector3d& c1, double R1, const Eigen::Vector3d& c2,
+                         double R2);
+
 /// (K3) tangents for planar friction: t1 = a x n, t2 = a.
 void planar_tangents(const Eigen::Vector3d& a, ContactGeometry& geometry);
 

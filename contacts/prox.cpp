@@ -6,16 +6,7 @@
 
 namespace rubsim {
 
-// (X1)
-double prox_normal(double x) { return x < 0.0 ? 0.0 : x; }
-
-// (X2)
-double prox_friction_2d(double x, double mu, double La_N) {
-  const double R = La_N > 0.0 ? mu * La_N : 0.0;
-  if (x > R) return R;
-  if (x < -R) return -R;
-  return x;
-}
+// (X1), (X2): inline in prox.h.
 
 // (X3)
 Eigen::Vector2d prox_friction_3d(const Eigen::Vector2d& x, double mu, double La_N) {

@@ -12,10 +12,15 @@
 
 namespace rubsim {
 
-/// (X1) projection onto [0, inf).
-double prox_normal(double x);
-/// (X2) projection onto the interval [-mu La_N, mu La_N]; La_N < 0 is treated as 0.
-double prox_friction_2d(double x, double mu, double La_N);
+/// (X1) projection onto [0, inf). Inline: the prox sweeps call it per row and iteration.
+inline double prox_normal(double x) { return x < 0.0 ? 0.0 : x; }
+/// (X2) projection onto the interval [-mu La_N, mu La_N]; La_N < 0 is treated as 0. Inline.
+inline double prox_friction_2d(double x, double mu, double La_N) {
+  const double R = La_N > 0.0 ? mu * La_N : 0.0;
+  if (x > R) return R;
+  if (x < -R) return -R;
+  return x;
+}
 /// (X3) projection onto the disk of radius mu La_N; La_N < 0 is treated as 0.
 Eigen::Vector2d prox_friction_3d(const Eigen::Vector2d& x, double mu, double La_N);
 /// (X4) projection of (x_N, x_T1, x_T2) onto the second-order cone {|x_T| <= mu x_N}.

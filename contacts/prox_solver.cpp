@@ -184,10 +184,20 @@ double block_error_squared(const ContactBlock& block, const Eigen::VectorXd& La,
       return e * e;
     }
     case BlockKind::kFriction2D: {
-      const Eigen::Vector3d x(La[o] - (u[o] + block.mu * std::abs(u[o + 1])), La[o + 1] - u[o + 1],
-                              0.0);
-      const Eigen::Vector3d p = project_coulomb_cone(x, block.mu);
-      return Eigen::Vector2d(La[o] - p[0], La[o + 1] - p[1]).squaredNorm();
+      // (X4) on (x_N, x_T, 0), written out in the plane: |x_T| for hypot(x_T, 0) (equal by the
+      // C standard), no second tangent.
+      const double x_N = La[o] - (u[o] + block.mu * std::abs(u[o + 1])), x_T = La[o + 1] - u[o + 1];
+      const double t = std::abs(x_T), mu = block.mu;
+      double p_N = x_N, p_T = x_T;
+      if (!(x_N >= 0.0 && t <= mu * x_N)) {
+        if (mu * t <= -x_N) {
+          p_N = p_T = 0.0;
+        } else {
+          p_N = (x_N + mu * t) / (1.0 + mu * mu);
+          p_T = (mu * p_N / t) * x_T;
+        }
+      }
+      return Eigen::Vector2d(La[o] - p_N, La[o + 1] - p_T).squaredNorm();
     }
     case BlockKind::kFriction3D: {
       const double norm_u_T = std::hypot(u[o + 1], u[o + 2]);
@@ -226,20 +236,9 @@ void ensure_sized(const ContactProblem& problem, ProxWorkspace& work) {
   if (!work.sized_for(problem.rows())) work.resize(problem.rows());
 }
 
-}  // namespace
-
-void ProxWorkspace::resize(int m) {
-  y.setZero(m);
-  La_old.setZero(m);
-  r.setZero(m);
-  diag.setZero(m);
-  G_ii.setZero(m, 6);
-}
-
-double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La, ProxWorkspace& work) {
-  ensure_sized(problem, work);
-  const Eigen::VectorXd& y = work.y;
-  full_product(problem, La, work.y);
+/// law_residual for y = G La + b already in y.
+double residual_of(const ContactProblem& problem, const Eigen::VectorXd& La,
+                   const Eigen::VectorXd& y) {
   double residual = 0.0;
   for (const ContactBlock& block : problem.blocks) {
     const int o = block.offset;
@@ -272,14 +271,38 @@ double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La, Pr
   return residual;
 }
 
+/// (Q6) for u = G La + b already in u. max(|b|, |La|, |u|) as the root of the largest squared
+/// norm: the same number (the square root is monotonic and correctly rounded), one root.
+double fclib_error_of(const ContactProblem& problem, const Eigen::VectorXd& La,
+                      const Eigen::VectorXd& u) {
+  double sum = 0.0;
+  for (const ContactBlock& block : problem.blocks) sum += block_error_squared(block, La, u);
+  const double scale =
+      std::sqrt(std::max({problem.b.squaredNorm(), La.squaredNorm(), u.squaredNorm()}));
+  const double error = std::sqrt(sum);
+  return scale > std::numeric_limits<double>::epsilon() ? error / scale : error;
+}
+
+}  // namespace
+
+void ProxWorkspace::resize(int m) {
+  y.setZero(m);
+  La_old.setZero(m);
+  r.setZero(m);
+  diag.setZero(m);
+  G_ii.setZero(m, 6);
+}
+
+double law_residual(const ContactProblem& problem, const Eigen::VectorXd& La, ProxWorkspace& work) {
+  ensure_sized(problem, work);
+  full_product(problem, La, work.y);
+  return residual_of(problem, La, work.y);
+}
+
 double fclib_error(const ContactProblem& problem, const Eigen::VectorXd& La, ProxWorkspace& work) {
   ensure_sized(problem, work);
   full_product(problem, La, work.y);
-  double sum = 0.0;
-  for (const ContactBlock& block : problem.blocks) sum += block_error_squared(block, La, work.y);
-  const double scale = std::max({problem.b.norm(), La.norm(), work.y.norm()});
-  const double error = std::sqrt(sum);
-  return scale > std::numeric_limits<double>::epsilon() ? error / scale : error;
+  return fclib_error_of(problem, La, work.y);
 }
 
 SolveStats solve_prox(const ContactProblem& problem, const ProxOptions& options,
@@ -296,10 +319,12 @@ SolveStats solve_prox(const ContactProblem& problem, const ProxOptions& options,
   stats.tiny_diagonal_rows = setup(problem, options.alpha, work);
   const bool fclib_test = options.tol_fclib > 0.0;
   FclibCheckSchedule schedule;
+  bool y_current = false;  // work.y = G La + b at the current La (from the last test)
   stats.status = SolveStatus::kMaxIterations;
   for (int k = 1; k <= options.max_iterations; ++k) {
     work.La_old = La;
     const SweepResult sweep_result = sweep(problem, options, work, La);
+    y_current = false;
     stats.iterations = k;
     if (!std::isfinite(sweep_result.sum_abs) || !std::isfinite(sweep_result.change)) {
       La = work.La_old;
@@ -311,19 +336,26 @@ SolveStats solve_prox(const ContactProblem& problem, const ProxOptions& options,
     if (fclib_test) {
       if (k != schedule.next && k != options.max_iterations) continue;
       stats.fclib_error = fclib_error(problem, La, work);
+      y_current = true;
       if (stats.fclib_error <= options.tol_fclib) {
         stats.status = SolveStatus::kConverged;
         break;
       }
       schedule.update(k, stats.fclib_error, options.tol_fclib);
-    } else if (sweep_result.change <= options.tol_La * (1.0 + sweep_result.La_inf) &&
-               law_residual(problem, La, work) <= options.tol_residual) {
-      stats.status = SolveStatus::kConverged;
-      break;
+    } else if (sweep_result.change <= options.tol_La * (1.0 + sweep_result.La_inf)) {
+      stats.residual = law_residual(problem, La, work);
+      y_current = true;
+      if (stats.residual <= options.tol_residual) {
+        stats.status = SolveStatus::kConverged;
+        break;
+      }
     }
   }
-  stats.residual = law_residual(problem, La, work);
-  if (fclib_test) stats.fclib_error = fclib_error(problem, La, work);
+  // The exit figures at the final La. When the last test was at the final La, work.y still
+  // holds G La + b and stats.fclib_error (fclib test) or stats.residual (the other) its figure.
+  if (!y_current) full_product(problem, La, work.y);
+  if (fclib_test || !y_current) stats.residual = residual_of(problem, La, work.y);
+  if (fclib_test && !y_current) stats.fclib_error = fclib_error_of(problem, La, work.y);
   return stats;
 }
 

@@ -98,6 +98,12 @@ class HuntCrossleyContact : public ForceElement {
 
   /// Frame checks at ModelBuilder::build() (as add_h would throw later).
   void validate(const Model& model) const override { check_frames(model); }
+  /// add_h and output read the two contour frames only.
+  bool frames_read(std::vector<int>& frames) const override {
+    frames.push_back(p_.frame1);
+    frames.push_back(p_.frame2);
+    return true;
+  }
   /// links/<name>: g_N [m], delta' [m/s], F_N [N], |F_T| [N], closed [-].
   std::vector<std::string> output_labels() const override;
   void output(const Model& model, const Data& data, double* values) const override;

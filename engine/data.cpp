@@ -74,7 +74,7 @@ Data make_data(const Model& model) {
   init_control(model, data);
 
   // Row topology: which DOFs each row acts on follows from the frames' bodies (fixed).
-  evaluate_frames(model, data);
+  init_frames(model, data);
   evaluate_constraints(model, data);
   std::vector<std::vector<int>> touched(model.bodies.size());
   auto row_frames = [&](int r, int& f1, int& f2) {

@@ -19,6 +19,9 @@ namespace rubsim {
 
 /// Kinematics of one frame at the current state, with the Jacobians on at most 6 body DOFs:
 ///   v = J_T u[dof] + j_T,  omega = J_R u[dof] + j_R     (world components)
+/// Only the first ndof columns of J_T, J_R are meaningful (the others are zero). What the model
+/// fixes is written once by make_data (init_frames): all of a ground frame; ndof, dof, J_T, J_R
+/// and, without rotation DOFs, R of a frame on a linear body.
 struct FrameState {
   Eigen::Vector3d r = Eigen::Vector3d::Zero();      ///< position [m]
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< orientation (columns: frame axes)
@@ -111,8 +114,11 @@ struct Data {
   Eigen::VectorXd scratch_nu;  ///< nu workspace
   Eigen::VectorXd scratch_nq;  ///< nq workspace
 
-  std::vector<FrameState> frames;        ///< one per Model::frames; after (S1a) the frames not in
-                                         ///< Model::rigid_row_frames stay at q_h until (S9)
+  std::vector<FrameState> frames;        ///< one per Model::frames. The step evaluates only
+                                         ///< Model::step_frames (the others keep the state of the
+                                         ///< last evaluate_frames(model, data), e.g. make_data's);
+                                         ///< after (S1a) those not in Model::rigid_row_frames stay
+                                         ///< at q_h until (S9)
   std::vector<BodyBlock> blocks;         ///< one per Model::bodies
   bool factor_valid = false;             ///< (S3) blocks hold a factor of the current Mhat
   double factor_dt = 0.0;                ///< dt the factor was computed with

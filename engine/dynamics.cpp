@@ -41,11 +41,11 @@ void compute_h(const Model& model, Data& data) {
         hb += b.f_lin;
         hb.noalias() -= b.D_lin * u;
         hb.noalias() -= b.K_lin * q;
-        if (b.spins) {
+        if (b.spins) {  // (empty speed matrices skipped: they add zeros)
           const double Omega = b.spin(data.t_eval), Omega_dot = b.spin.derivative(data.t_eval);
-          hb.noalias() -= Omega * (b.gyro_lin * u);
-          hb.noalias() -= Omega * (b.Kc_lin * q);
-          hb.noalias() -= Omega_dot * (b.NB_lin * q);
+          if (b.gyro_lin.nonZeros() > 0) hb.noalias() -= Omega * (b.gyro_lin * u);
+          if (b.Kc_lin.nonZeros() > 0) hb.noalias() -= Omega * (b.Kc_lin * q);
+          if (b.NB_lin.nonZeros() > 0) hb.noalias() -= Omega_dot * (b.NB_lin * q);
         }
         break;
       }
@@ -175,7 +175,8 @@ void free_velocity(const Model& model, Data& data) {
       const auto u = data.u.segment(b.u_offset, b.nu);
       auto r = rhs.segment(b.u_offset, b.nu);
       r.noalias() -= (theta * o.dt * o.dt) * (b.K_lin * u);
-      if (b.spins) r.noalias() -= (theta * o.dt * o.dt * data.blocks[i].Omega_factor) * (b.Kc_lin * u);
+      if (b.spins && b.Kc_lin.nonZeros() > 0)
+        r.noalias() -= (theta * o.dt * o.dt * data.blocks[i].Omega_factor) * (b.Kc_lin * u);
     }
   }
   solve_mhat(model, data, rhs, data.u_free);

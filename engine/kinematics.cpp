@@ -31,22 +31,43 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   return S;
 }
 
-void evaluate_frame(const Model& model, const Data& data, const Frame& frame, FrameState& F) {
-  F.J_T.setZero();
-  F.J_R.setZero();
-  F.j_T.setZero();
-  F.j_R.setZero();
+// The parts of a frame's kinematics that the model fixes, written once by make_data
+// (init_frames): a ground frame entirely; on a linear body the DOFs, the unit columns of J_T and
+// J_R and, without rotation DOFs, R = frame.R. Rigid-body frames: all of it by evaluate_frame.
+void frame_layout(const Model& model, const Frame& frame, FrameState& F) {
+  F = FrameState();
   if (frame.body < 0) {
     F.r = frame.r;
     F.R = frame.R;
-    F.v.setZero();
-    F.omega.setZero();
-    F.ndof = 0;
     return;
   }
   const Body& b = model.bodies[static_cast<size_t>(frame.body)];
+  if (b.kind != BodyKind::kLinear) return;
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (frame.translation_dof[k] < 0) continue;
+    F.dof[n] = b.u_offset + frame.translation_dof[k];
+    F.J_T(k, n++) = 1.0;
+  }
+  bool rotates = false;
+  for (int k = 0; k < 3; ++k) {
+    if (frame.rotation_dof[k] < 0) continue;
+    rotates = true;
+    F.dof[n] = b.u_offset + frame.rotation_dof[k];
+    F.J_R(k, n++) = 1.0;
+  }
+  F.ndof = n;
+  if (!rotates) F.R = Eigen::Matrix3d::Identity() * frame.R;  // as evaluate_frame's theta = 0
+}
+
+// The state-dependent kinematics (after frame_layout). On a planar or spatial body only the first
+// ndof columns of J_T, J_R are written (the others stay zero); no caller reads past ndof.
+void evaluate_frame(const Model& model, const Data& data, const Frame& frame, FrameState& F) {
+  if (frame.body < 0) return;  // constant: frame_layout
+  F.j_T.setZero();
+  F.j_R.setZero();
+  const Body& b = model.bodies[static_cast<size_t>(frame.body)];
   const auto q = data.q.segment(b.q_offset, b.nq);
-  const auto u = data.u.segment(b.u_offset, b.nu);
   switch (b.kind) {
     case BodyKind::kPlanar: {
       const Eigen::Matrix3d Rb = rot_z(q(2));
@@ -55,6 +76,8 @@ void evaluate_frame(const Model& model, const Data& data, const Frame& frame, Fr
       F.R = Rb * frame.R;
       F.ndof = 3;
       for (int k = 0; k < 3; ++k) F.dof[k] = b.u_offset + k;
+      F.J_T.leftCols<3>().setZero();
+      F.J_R.leftCols<3>().setZero();
       F.J_T(0, 0) = 1.0;
       F.J_T(1, 1) = 1.0;
       F.J_T(0, 2) = -s.y();
@@ -71,34 +94,41 @@ void evaluate_frame(const Model& model, const Data& data, const Frame& frame, Fr
       for (int k = 0; k < 6; ++k) F.dof[k] = b.u_offset + k;
       F.J_T.leftCols<3>().setIdentity();
       F.J_T.rightCols<3>() = -Rb * skew(frame.r);
+      F.J_R.leftCols<3>().setZero();
       F.J_R.rightCols<3>() = Rb;
       break;
     }
     case BodyKind::kLinear: {
+      // Unit Jacobian columns (frame_layout): v and omega are the node's velocity DOFs plus
+      // j_T, j_R, the same numbers as the sums over J's columns below.
       F.r = frame.r;
+      F.v.setZero();
+      F.omega.setZero();
       Eigen::Vector3d theta = Eigen::Vector3d::Zero();
-      F.ndof = 0;
+      bool rotates = false;
       for (int k = 0; k < 3; ++k) {
-        if (frame.translation_dof[k] >= 0) {
-          F.r(k) += q(frame.translation_dof[k]);
-          F.dof[F.ndof] = b.u_offset + frame.translation_dof[k];
-          F.J_T(k, F.ndof) = 1.0;
-          ++F.ndof;
-        }
+        const int dof = frame.translation_dof[k];
+        if (dof < 0) continue;
+        F.r(k) += q(dof);
+        F.v(k) += data.u(b.u_offset + dof);
       }
       for (int k = 0; k < 3; ++k) {
-        if (frame.rotation_dof[k] >= 0) {
-          theta(k) = q(frame.rotation_dof[k]);
-          F.dof[F.ndof] = b.u_offset + frame.rotation_dof[k];
-          F.J_R(k, F.ndof) = 1.0;
-          ++F.ndof;
-        }
+        const int dof = frame.rotation_dof[k];
+        if (dof < 0) continue;
+        theta(k) = q(dof);
+        rotates = true;
+        F.omega(k) += data.u(b.u_offset + dof);
       }
-      const double angle = theta.norm();
-      F.R = (angle > 0.0 ? Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix()
-                         : Eigen::Matrix3d::Identity()) *
-            frame.R;
-      break;
+      if (rotates) {  // otherwise R = frame.R, fixed (frame_layout)
+        const double angle = theta.norm();
+        F.R = (angle > 0.0 ? Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix()
+                           : Eigen::Matrix3d::Identity()) *
+              frame.R;
+      }
+      if (frame.spinning) F.j_R = b.spin(data.t_eval) * F.R.col(2);  // prescribed spin, explicit
+      F.v += F.j_T;
+      F.omega += F.j_R;
+      return;
     }
   }
   F.v.setZero();
@@ -107,10 +137,8 @@ void evaluate_frame(const Model& model, const Data& data, const Frame& frame, Fr
     F.v += F.J_T.col(k) * data.u(F.dof[k]);
     F.omega += F.J_R.col(k) * data.u(F.dof[k]);
   }
-  if (frame.spinning) F.j_R = b.spin(data.t_eval) * F.R.col(2);  // prescribed spin, explicit
   F.v += F.j_T;
   F.omega += F.j_R;
-  (void)u;
 }
 
 // Writes one row along `dir` (translational: between material points p1, p2; rotational: about dir).
@@ -124,6 +152,9 @@ void write_row(const FrameState& F1, const FrameState& F2, const Eigen::Vector3d
   int n = 0;
   for (int side = 0; side < 2; ++side) {
     const FrameState& F = *frames[side];
+    // A frame that does not move (ground) adds no entries and +-0 to w: skipped, same numbers.
+    if (F.ndof == 0 && F.j_T == Eigen::Vector3d::Zero() && F.j_R == Eigen::Vector3d::Zero())
+      continue;
     const double sign = side == 0 ? 1.0 : -1.0;
     const Eigen::Vector3d arm = *points[side] - F.r;
     const Eigen::Vector3d lever = rotational ? Eigen::Vector3d::Zero() : Eigen::Vector3d(arm.cross(dir));
@@ -217,7 +248,25 @@ ContactGeometry contact_geometry(const Contact& c, const FrameState& F1, const F
   return geo;
 }
 
+// g_N alone (the same number as contact_geometry's), for (S9) and the statistics.
+double contact_gap(const Contact& c, const FrameState& F1, const FrameState& F2) {
+  switch (c.kind) {
+    case ContactKind::kSpherePlane:
+      return sphere_plane_gap(F1.r, c.radius1, F2.r, F2.R * c.normal);
+    case ContactKind::kCircleInCircle:
+      return circle_in_circle_gap(F1.r, c.radius1, F2.r, c.radius2, F2.R.col(2));
+    case ContactKind::kSphereSphere: return sphere_sphere_gap(F1.r, c.radius1, F2.r, c.radius2);
+  }
+  return 0.0;
+}
+
 }  // namespace
+
+void init_frames(const Model& model, Data& data) {
+  for (size_t i = 0; i < model.frames.size(); ++i)
+    frame_layout(model, model.frames[i], data.frames[i]);
+  evaluate_frames(model, data);
+}
 
 void evaluate_frames(const Model& model, Data& data) {
   for (size_t i = 0; i < model.frames.size(); ++i)
@@ -259,7 +308,7 @@ void evaluate_constraints(const Model& model, Data& data) {
 
 // Position-level values at the current q (after S8) for the correction (S9) and the statistics.
 void constraint_positions(const Model& model, Data& data, Eigen::VectorXd& g_end) {
-  evaluate_frames(model, data);
+  evaluate_frames(model, data, model.step_frames);
   double g[6];
   for (size_t j = 0; j < model.joints.size(); ++j) {
     joint_rows(model, data, j, false, g);
@@ -267,11 +316,9 @@ void constraint_positions(const Model& model, Data& data, Eigen::VectorXd& g_end
   }
   for (size_t c = 0; c < model.contacts.size(); ++c) {
     const Contact& contact = model.contacts[c];
-    const ContactGeometry geo =
-        contact_geometry(contact, data.frames[static_cast<size_t>(contact.frame1)],
-                         data.frames[static_cast<size_t>(contact.frame2)]);
     const int first = model.contact_row[c];
-    g_end(first) = geo.g_N;
+    g_end(first) = contact_gap(contact, data.frames[static_cast<size_t>(contact.frame1)],
+                               data.frames[static_cast<size_t>(contact.frame2)]);
     for (int k = 1; k < model.contact_rows[c]; ++k) g_end(first + k) = 0.0;
   }
 }

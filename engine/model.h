@@ -190,6 +190,14 @@ class ForceElement {
   /// Called once by ModelBuilder::build() with the laid-out model; throws ModelError naming the
   /// element and the quantity (frame indices, parameters).
   virtual void validate(const Model& model) const { (void)model; }
+  /// Appends the frames (indices into Model::frames) whose kinematics in Data::frames add_h and
+  /// output read, and returns true; the step then evaluates only the frames that something reads
+  /// (Model::step_frames). The default returns false: the element may read any frame, so every
+  /// frame is evaluated in every step. Called once by ModelBuilder::build().
+  virtual bool frames_read(std::vector<int>& frames) const {
+    (void)frames;
+    return false;
+  }
   /// Column labels (after "time") of the element's output series links/<name>; empty: none.
   virtual std::vector<std::string> output_labels() const { return {}; }
   /// Writes output_labels().size() values for the current state (no allocation).
@@ -230,6 +238,11 @@ class Model {
   /// Frames on rigid bodies that joints and contacts use (sorted): after (S1a) only these are
   /// evaluated again at q_k for the rows. Set by build.
   std::vector<int> rigid_row_frames;
+  /// Frames the step evaluates (sorted): those on bodies that joints, contacts, springs, loads,
+  /// sensors or force elements read (all frames on bodies when a force element does not say
+  /// which it reads, ForceElement::frames_read, or a custom sensor exists). Ground frames are
+  /// constant and evaluated once by make_data. Set by build (decision 0005).
+  std::vector<int> step_frames;
 
   int find_body(const std::string& name) const;   ///< -1 if absent
   int find_frame(const std::string& name) const;  ///< -1 if absent

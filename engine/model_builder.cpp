@@ -54,6 +54,38 @@ bool has_rigid_position_forces(const Model& model) {
   return false;
 }
 
+/// Model::step_frames: the frames on bodies that some element reads, or all frames on bodies
+/// when a force element does not say which it reads or a custom sensor may read any.
+std::vector<int> frames_read_by_step(const Model& model) {
+  std::set<int> read;
+  bool all = false;
+  for (const Joint& j : model.joints) read.insert({j.frame1, j.frame2});
+  for (const Contact& c : model.contacts) read.insert({c.frame1, c.frame2});
+  for (const SpringDamper& s : model.springs) read.insert({s.frame1, s.frame2});
+  for (const ExternalLoad& l : model.loads) read.insert(l.frame);
+  for (const Sensor& s : model.sensors) {
+    if (s.kind == SensorKind::kCustom) all = true;
+    for (int f : {s.frame, s.relative_to})
+      if (f >= 0) read.insert(f);
+  }
+  std::vector<int> frames;
+  for (const auto& element : model.force_elements) {
+    frames.clear();
+    if (!element->frames_read(frames)) all = true;
+    for (int f : frames) {
+      if (f < 0 || f >= static_cast<int>(model.frames.size()))
+        fail("force element '" + element->name() + "': reads frame " + std::to_string(f) +
+             ", out of range");
+      read.insert(f);
+    }
+  }
+  std::vector<int> step_frames;
+  for (int f = 0; f < static_cast<int>(model.frames.size()); ++f)
+    if (model.frames[static_cast<size_t>(f)].body >= 0 && (all || read.count(f) > 0))
+      step_frames.push_back(f);
+  return step_frames;
+}
+
 /// (S10) signals, sensors and controllers: indices, periods and latencies on the step grid.
 template <class Unique>
 void validate_control(Model& model, Unique& unique) {
@@ -528,6 +560,7 @@ Model ModelBuilder::build() {
     if (b >= 0 && model.bodies[static_cast<size_t>(b)].kind != BodyKind::kLinear)
       model.rigid_row_frames.push_back(f);
   }
+  model.step_frames = frames_read_by_step(model);
   return model;
 }
 

@@ -29,6 +29,9 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
   if (options.observer) options.observer(model, data);
   const long n_steps = std::lround((o.t_end - data.t) / o.dt);
   const long flush_every = std::max(1L, std::lround(o.flush_interval / o.dt));
+  long body_frames = 0;
+  for (const Frame& f : model.frames) body_frames += f.body >= 0 ? 1 : 0;
+  const bool all_frames = static_cast<long>(model.step_frames.size()) == body_frames;
   auto last_progress = start;
   for (long k = 1; k <= n_steps; ++k) {
     step(model, data);
@@ -46,7 +49,11 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
         output->write(model, data);
         ++summary.output_rows;
       }
-      if (options.observer) options.observer(model, data);
+      if (options.observer) {
+        // The observer may read any frame; the step evaluates only Model::step_frames.
+        if (!all_frames) evaluate_frames(model, data);
+        options.observer(model, data);
+      }
     }
     if (output && k % flush_every == 0) output->flush();
     if (options.progress) {

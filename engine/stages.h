@@ -5,7 +5,7 @@
 //   (S1a) predict_force_positions, restore_positions
 //                                theta scheme: rigid bodies to q_h = q_k + theta dt T(q_k) u_k for
 //                                their explicit forces, then back to q_k (the rows' frames again)
-//   (S2)  evaluate_frames        frame kinematics at (q, u, t_eval)
+//   (S2)  evaluate_frames        frame kinematics at (q, u, t_eval); the step: Model::step_frames
 //         compute_h              smooth forces h(q, u, t_eval)
 //         evaluate_constraints   rows of W, w, g for joints and contacts
 //   (S3)  factorize              per-body iteration matrix Mhat, refactorised only when it changes
@@ -38,7 +38,10 @@ class SolverError : public std::runtime_error {
 void predict_positions(const Model& model, Data& data);     // (S1)
 void predict_force_positions(const Model& model, Data& data);  // (S1a)
 void restore_positions(const Model& model, Data& data);     // (S1a) q = q_k, rows' frames
-void evaluate_frames(const Model& model, Data& data);       // (S2)
+void evaluate_frames(const Model& model, Data& data);       // (S2) every frame
+/// make_data: the parts of Data::frames that the model fixes (ground frames; DOFs, Jacobians and
+/// the orientation without rotation DOFs of frames on linear bodies), then evaluate_frames.
+void init_frames(const Model& model, Data& data);
 /// Frame kinematics of the listed frames only (indices into Model::frames). No allocation.
 void evaluate_frames(const Model& model, Data& data, const std::vector<int>& which);
 void compute_h(const Model& model, Data& data);             // (S2)
@@ -57,8 +60,9 @@ void start_control(const Model& model, Data& data);         // (S10) at t0
 /// may alias. No allocation.
 void solve_mhat(const Model& model, Data& data, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
-/// Position-level values g of all rows at the current q (frames re-evaluated), for (S9) and the
-/// statistics; tangent rows get 0.
+/// Position-level values g of all rows at the current q (Model::step_frames re-evaluated), for
+/// (S9) and the statistics; tangent rows get 0. Contacts: the gap kernels (contacts/geometry.h),
+/// the same g_N as evaluate_constraints' rows.
 void constraint_positions(const Model& model, Data& data, Eigen::VectorXd& g_end);
 
 /// q += T(q) du for every body (spatial bodies: exponential map of the body-frame rotation).

@@ -16,7 +16,7 @@ void step(const Model& model, Data& data) {
   // (S2) kinematics and smooth forces; theta scheme: rigid bodies at q_h (S1a)
   const bool at_q_h = forces_at_predicted_positions(model);
   if (at_q_h) predict_force_positions(model, data);
-  evaluate_frames(model, data);
+  evaluate_frames(model, data, model.step_frames);  // the frames something reads
   compute_h(model, data);
   if (at_q_h) restore_positions(model, data);  // back to q_k, the rows' frames again
   // (S2) constraint rows and the active set (S4: W, w)

@@ -6,7 +6,8 @@
 // and Siconos so that both see the same machine load; the table gives the medians of the stepping
 // loop's wall and CPU time per simulated second (model building excluded, the first step's
 // factorisation included), the ratio Siconos / rubsim, and the mean contact force of both runs.
-// Run: build/bench/siconos/bench_siconos [--reps N]
+// Run: build/bench/siconos/bench_siconos [--reps N] [--rubsim-only]
+// --rubsim-only: rubsim's (a) cases alone, `--reps` times each, CPU time per step (for profiling).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -61,19 +62,44 @@ void row(const char* name, const Settings& s, int reps, const std::function<Traj
   std::fflush(stdout);
 }
 
+/// rubsim's Jeffcott cases alone (no Siconos run), for profilers: CPU time per step.
+void rubsim_only(int reps) {
+  JeffcottCase fw = forward_rub_case(), bw = backward_whirl_case();
+  for (const JeffcottCase* c : {&fw, &bw}) {
+    const Record record{0, c->settings.t_end - 2.0 * 2.0 * M_PI / c->Omega};
+    const double steps = c->settings.t_end / c->settings.dt;
+    std::vector<double> cpu;
+    double force = 0.0;
+    for (int k = 0; k < reps; ++k) {
+      const Trajectory tr = rubsim_jeffcott(*c, record);
+      cpu.push_back(tr.cpu_seconds / steps);
+      force = tr.force_mean;
+    }
+    std::printf("%s: %.0f steps, CPU %.4g us per step (median of %d), mean la_N %.6g N\n",
+                c == &fw ? "forward rub" : "backward whirl", steps, 1e6 * median(cpu), reps, force);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int reps = 5;
+  bool only_rubsim = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
       reps = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--rubsim-only") == 0) {
+      only_rubsim = true;
     } else {
-      std::fprintf(stderr, "usage: bench_siconos [--reps N]\n");
+      std::fprintf(stderr, "usage: bench_siconos [--reps N] [--rubsim-only]\n");
       return 2;
     }
   }
   try {
+    if (only_rubsim) {
+      rubsim_only(reps);
+      return 0;
+    }
     std::printf(
         "rubsim vs Siconos %s, Moreau-Jean theta = 0.5, Gauss-Seidel / NSGS tol 1e-8, "
         "median of %d runs each\n",

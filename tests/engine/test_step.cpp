@@ -1,13 +1,17 @@
 // The step pipeline: no allocation after the first step, dense and sparse Delassus paths give the
-// same step, Gauss-Seidel and Jacobi agree, the three integrators converge to one solution.
+// same step, Gauss-Seidel and Jacobi agree, the three integrators converge to one solution; the
+// lean step (decision 0005): only the frames something reads, gaps and statistics unchanged.
 #include <catch2/catch.hpp>
 
 #include "tests/support/malloc_counter.h"
 #include <cmath>
 #include <cstdlib>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/data.h"
+#include "engine/model_builder.h"
 #include "engine/stages.h"
 #include "engine/step.h"
 #include "tests/support/models.h"
@@ -27,7 +31,160 @@ Options sink_options() {
   return o;
 }
 
+/// Jeffcott rotor in a ring (the Siconos peer case (C3), forward rub): a spinning 2-DOF linear
+/// body pressed into a fixed ring by a load rotating with the spin, Coulomb friction, with
+/// `unread` extra node frames on the rotor that nothing reads and an optional force element.
+Model ring_rotor(int unread, std::shared_ptr<const ForceElement> element = nullptr) {
+  ModelBuilder b;
+  b.options().dt = 1e-4;
+  b.options().output_interval = 0.0;
+  const double m = 1.0, k = 1e4, c = 2.0, delta = 1e-3, R = 0.05, Omega = 50.0;
+  Eigen::SparseMatrix<double> M(2, 2), D(2, 2), K(2, 2);
+  for (int i = 0; i < 2; ++i) {
+    M.insert(i, i) = m;
+    D.insert(i, i) = c;
+    K.insert(i, i) = k;
+  }
+  const int body =
+      b.add_linear_body("disk", M, D, K, Eigen::Vector2d::Zero(), Eigen::Vector2d(delta, 0.0),
+                        Eigen::Vector2d(0.0, Omega * delta));
+  TimeFunction spin;
+  spin.a = Omega;
+  b.set_spin(body, spin, {}, {}, {});
+  for (int i = 0; i < unread; ++i)
+    b.add_node_frame("unread" + std::to_string(i), body, {0.1 * (i + 1), 0.0, 0.0}, {{0, 1, -1}},
+                     {{-1, -1, -1}}, i % 2 == 0);
+  const int disk = b.add_node_frame("disk-centre", body, Eigen::Vector3d::Zero(), {{0, 1, -1}},
+                                    {{-1, -1, -1}}, true);
+  Contact rub;
+  rub.name = "rub";
+  rub.kind = ContactKind::kCircleInCircle;
+  rub.frame1 = disk;
+  rub.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
+  rub.radius1 = R;
+  rub.radius2 = R + delta;
+  rub.friction = FrictionKind::kPlanar;
+  rub.mu = 0.2;
+  b.add_contact(rub);
+  ExternalLoad load;
+  load.name = "load";
+  load.frame = disk;
+  load.F0 = {30.0, 0.0, 0.0};
+  load.rotating = true;
+  load.Omega_F = Omega;
+  load.phase_F = 0.3;
+  b.add_load(load);
+  if (element) b.add_force_element(std::move(element));
+  return b.build();
+}
+
+/// A force element that adds nothing; it names the frames it reads only when given some.
+struct Idle : ForceElement {
+  std::vector<int> frames;
+  bool names_frames = false;
+  std::string name() const override { return "idle"; }
+  void add_h(const Model&, const Data&, Eigen::VectorXd&) const override {}
+  bool frames_read(std::vector<int>& out) const override {
+    out.insert(out.end(), frames.begin(), frames.end());
+    return names_frames;
+  }
+};
+
 }  // namespace
+
+TEST_CASE("the step evaluates only the frames something reads, with the same results",
+          "[engine][frames]") {
+  const Model m0 = ring_rotor(0), m3 = ring_rotor(3);
+  const int disk = m3.find_frame("disk-centre");
+  CHECK(m3.step_frames == std::vector<int>{disk});  // the ring is ground: evaluated once
+  CHECK(m0.step_frames == std::vector<int>{m0.find_frame("disk-centre")});
+  Data d0 = make_data(m0), d3 = make_data(m3);
+  const int unread = m3.find_frame("unread1");
+  const Eigen::Vector3d r_initial = d3.frames[static_cast<size_t>(unread)].r;
+  bool same = true;
+  int active = 0;
+  for (int k = 0; k < 3000; ++k) {
+    step(m0, d0);
+    step(m3, d3);
+    same = same && d0.q == d3.q && d0.u == d3.u && d0.La == d3.La && d0.g_end == d3.g_end;
+    active += d3.step_stats.active_contacts;
+  }
+  CHECK(same);  // bit for bit: the unread frames change nothing
+  CHECK(active == 3000);  // in permanent contact, friction acting
+  CHECK(d3.La(1) != 0.0);
+  // The unread frames were not evaluated by the step; evaluate_frames brings every frame up.
+  CHECK(d3.frames[static_cast<size_t>(unread)].r == r_initial);
+  evaluate_frames(m3, d3);
+  const FrameState& F = d3.frames[static_cast<size_t>(unread)];
+  CHECK(F.r.x() == 0.2 + d3.q(0));
+  CHECK(F.r.y() == d3.q(1));
+  CHECK(F.v.head<2>() == d3.u);
+  CHECK(F.ndof == 2);
+}
+
+TEST_CASE("a force element that does not name its frames makes the step evaluate every frame",
+          "[engine][frames]") {
+  auto idle = std::make_shared<Idle>();
+  const Model all = ring_rotor(3, idle);
+  CHECK(all.step_frames.size() == 4);  // the 3 unread frames and the disk, not the ground ring
+  auto named = std::make_shared<Idle>();
+  named->names_frames = true;
+  named->frames = {1};
+  const Model some = ring_rotor(3, named);
+  CHECK(some.step_frames == std::vector<int>{1, some.find_frame("disk-centre")});
+  auto bad = std::make_shared<Idle>();
+  bad->names_frames = true;
+  bad->frames = {7};
+  CHECK_THROWS_AS(ring_rotor(3, bad), ModelError);
+}
+
+TEST_CASE("the position-level gaps are the rows' gaps", "[engine][frames]") {
+  // constraint_positions (S9) computes g_N without normals and tangents: the same numbers as the
+  // rows of evaluate_constraints at the same state, for sphere-plane, circle-in-circle and
+  // sphere-sphere contacts.
+  const Model model = test::kitchen_sink(sink_options());
+  Data data = make_data(model);
+  Eigen::VectorXd g(model.n_rows);
+  int compared = 0;
+  bool same = true;
+  for (int k = 0; k < 600; ++k) {
+    step(model, data);
+    if (k % 50 != 0) continue;
+    evaluate_frames(model, data);
+    evaluate_constraints(model, data);
+    constraint_positions(model, data, g);
+    for (size_t c = 0; c < model.contacts.size(); ++c) {
+      const int r = model.contact_row[c];
+      same = same && g(r) == data.rows[static_cast<size_t>(r)].g;
+      ++compared;
+    }
+  }
+  CHECK(same);
+  CHECK(compared == 12 * static_cast<int>(model.contacts.size()));
+}
+
+TEST_CASE("the solver statistics of a step are the figures at its impulses", "[engine][prox]") {
+  // solve_prox reports the law residual and the fclib error at the La it returns without
+  // recomputing what its last convergence test computed: the same numbers as fresh evaluations.
+  for (double tol_fclib : {0.0, 1e-8}) {
+    CAPTURE(tol_fclib);
+    Options o = sink_options();
+    o.prox.tol_fclib = tol_fclib;
+    const Model model = test::kitchen_sink(o);
+    Data data = make_data(model);
+    ProxWorkspace fresh;
+    bool same = true;
+    for (int k = 0; k < 500; ++k) {
+      step(model, data);
+      const SolveStats& s = data.step_stats.solve;
+      same = same && s.residual == law_residual(data.problem, data.La, fresh);
+      if (tol_fclib > 0.0)
+        same = same && s.fclib_error == fclib_error(data.problem, data.La, fresh);
+    }
+    CHECK(same);
+    CHECK(data.run_stats.nonconverged_steps == 0);
+  }
+}
 
 TEST_CASE("no heap allocation inside a step after the first", "[engine][alloc]") {
   for (IntegratorKind integrator : {IntegratorKind::kMoreauJeanTheta, IntegratorKind::kMoreauMidpoint,
