@@ -131,6 +131,12 @@ class Actuator : public ForceElement {
   std::string name() const override { return name_; }
   void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const override;
   void validate(const Model& model) const override;
+  /// The stator and armature frames (ForceElement::frames_read, decision 0005).
+  bool frames_read(std::vector<int>& frames) const override {
+    frames.push_back(stator_frame_);
+    frames.push_back(armature_frame_);
+    return true;
+  }
   std::vector<std::string> output_labels() const override;
   void output(const Model& model, const Data& data, double* values) const override;
 

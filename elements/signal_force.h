@@ -21,6 +21,11 @@ class SignalForce : public ForceElement {
   std::string name() const override { return name_; }
   void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const override;
   void validate(const Model& model) const override;
+  /// Its one frame (ForceElement::frames_read, decision 0005).
+  bool frames_read(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
   std::vector<std::string> output_labels() const override;
   void output(const Model& model, const Data& data, double* values) const override;
 

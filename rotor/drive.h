@@ -72,6 +72,11 @@ class TorsionalCoupling : public ForceElement {
   std::string name() const override { return name_; }
   void add_h(const Model&, const Data&, Eigen::VectorXd&) const override {}
   void validate(const Model& model) const override;
+  /// No frame kinematics: it reads the frames' DOF indices and Data::u (ForceElement::frames_read).
+  bool frames_read(std::vector<int>& frames) const override {
+    (void)frames;
+    return true;
+  }
   std::vector<std::string> output_labels() const override;
   void output(const Model& model, const Data& data, double* values) const override;
   /// Twist phi_M - phi_R [rad] and its rate [rad/s] at the state of data.

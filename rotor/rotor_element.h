@@ -88,6 +88,11 @@ class RotorSpinForce : public ForceElement {
   };
   RotorSpinForce(std::string name, int body, std::vector<Term> terms, TimeFunction shape);
   std::string name() const override { return name_; }
+  /// No frame: the loads act through the body's coordinates (ForceElement::frames_read).
+  bool frames_read(std::vector<int>& frames) const override {
+    (void)frames;
+    return true;
+  }
   void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const override;
   /// Force (f_x, f_y) [N] of term k at time t for the spin of `body` (for checks and output).
   Eigen::Vector2d force(const Model& model, std::size_t k, double t) const;

@@ -7,6 +7,7 @@
 //   - observers/rub_state and observers/rotor_phase of a short hammer run read back equal the
 //     in-memory classification, the state codes say backward whirl, and the unwrapped phase angle
 //     falls by |r_w| turns per revolution [T Fig. 2.22 b].
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -227,4 +228,37 @@ TEST_CASE("rub yaml: the rub state of a hammer run in HDF5 is the classification
   CHECK(dpsi / dgamma == Approx(last.whirl_ratio).epsilon(1e-12));
   // The run's own series are still there.
   CHECK(read_series(h5, "links/rub").rows() == phase.rows());
+}
+
+TEST_CASE("rub scenarios: the rig's force elements name their frames, so the step skips the unread "
+          "node frames with the same trajectory", "[rotor][rub][frames]") {
+  // Hammer case: full FE rotor (a frame on each of its nodes), drive coupling, spin-locked forces.
+  rotor::RubScenarioOptions so;
+  so.t_load = 0.005;
+  so.t_end = 0.03;
+  const rotor::RubScenario sc = rotor::make_rub_scenario(rotor::RubScenarioKind::kRig12HammerImpact600rpm, so);
+  const Model& lean = sc.rig.model;
+  int on_bodies = 0;
+  for (const Frame& f : lean.frames) on_bodies += f.body >= 0 ? 1 : 0;
+  INFO("step frames " << lean.step_frames.size() << " of " << on_bodies << " on bodies");
+  CHECK(static_cast<int>(lean.step_frames.size()) < on_bodies / 2);
+  auto has = [&](int frame) {
+    return std::find(lean.step_frames.begin(), lean.step_frames.end(), frame) != lean.step_frames.end();
+  };
+  CHECK(has(sc.recipe.disk_frame));  // the rub contact's node
+  // The same model with every frame evaluated: the same bits.
+  Model full = lean;
+  full.step_frames.clear();
+  for (int f = 0; f < static_cast<int>(full.frames.size()); ++f)
+    if (full.frames[static_cast<size_t>(f)].body >= 0) full.step_frames.push_back(f);
+  Data a = make_data(lean), b = make_data(full);
+  bool touched = false;
+  while (a.t < so.t_end - 1e-12) {
+    step(lean, a);
+    step(full, b);
+    touched = touched || a.active[static_cast<size_t>(sc.rig.contact)];
+  }
+  CHECK(touched);
+  CHECK((a.q - b.q).lpNorm<Eigen::Infinity>() == 0.0);
+  CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
 }
