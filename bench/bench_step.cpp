@@ -51,43 +51,11 @@ BENCHMARK(BM_LinkChain20);
 // case (C3), forward synchronous full annular rub (bench/siconos/peer_cases.h): one spinning
 // 2-DOF linear body, one frictional circle-in-circle contact, a load rotating with the spin.
 void BM_JeffcottRub(benchmark::State& state) {
-  ModelBuilder b;
-  b.options().dt = 1e-4;
-  b.options().output_interval = 0.0;
-  b.options().prox.tol_fclib = 1e-8;  // as bench_siconos
-  const double delta = 1e-3, R = 0.05, Omega = 50.0;
-  Eigen::SparseMatrix<double> M(2, 2), D(2, 2), K(2, 2);
-  for (int i = 0; i < 2; ++i) {
-    M.insert(i, i) = 1.0;  // [kg]
-    D.insert(i, i) = 2.0;  // [N s/m]
-    K.insert(i, i) = 1e4;  // [N/m]
-  }
-  const int body =
-      b.add_linear_body("disk", M, D, K, Eigen::Vector2d::Zero(), Eigen::Vector2d(delta, 0.0),
-                        Eigen::Vector2d(0.0, Omega * delta));
-  TimeFunction spin;
-  spin.a = Omega;
-  b.set_spin(body, spin, {}, {}, {});
-  Contact rub;
-  rub.name = "rub";
-  rub.kind = ContactKind::kCircleInCircle;
-  rub.frame1 = b.add_node_frame("disk-centre", body, Eigen::Vector3d::Zero(), {{0, 1, -1}},
-                                {{-1, -1, -1}}, true);
-  rub.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
-  rub.radius1 = R;
-  rub.radius2 = R + delta;
-  rub.friction = FrictionKind::kPlanar;
-  rub.mu = 0.2;
-  b.add_contact(rub);
-  ExternalLoad load;
-  load.name = "load";
-  load.frame = rub.frame1;
-  load.F0 = {30.0, 0.0, 0.0};
-  load.rotating = true;
-  load.Omega_F = Omega;
-  load.phase_F = 0.3;
-  b.add_load(load);
-  const Model model = b.build();
+  Options o;
+  o.dt = 1e-4;
+  o.output_interval = 0.0;
+  o.prox.tol_fclib = 1e-8;  // as bench_siconos
+  const Model model = test::jeffcott_ring(o);
   run_steps(state, model, 1000);
 }
 BENCHMARK(BM_JeffcottRub);

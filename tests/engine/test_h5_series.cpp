@@ -21,7 +21,6 @@
 #endif
 
 #include <hdf5.h>
-#include <malloc.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -37,6 +36,7 @@
 #include <vector>
 
 #include "engine/h5_series.h"
+#include "tests/support/heap.h"
 
 // ---- counting global operator new (every allocation of this test program) ---------------------
 // AddressSanitizer brings its own operator new and reports a mismatch against a replacement, so
@@ -448,30 +448,7 @@ TEST_CASE("H5Writer::append and flush do not allocate", "[h5][alloc]") {
   require_rows(read_series(file.path, "links/b"), 0, 2000);
 }
 
-// ---- memory independent of the rows written (issue 7) -------------------------------------------
-// glibc's mallinfo2() counts the bytes malloc has handed out and not got back (uordblks, plus
-// hblkhd for blocks it mmaps), in every arena: real growth, unlike the RSS, which also holds
-// memory freed but not returned to the system. AddressSanitizer replaces malloc, so the check
-// does not run there.
-
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define RUBSIM_HEAP_COUNTED 1
-#else
-#define RUBSIM_HEAP_COUNTED 0
-#endif
-
-namespace {
-/// Bytes of heap in use [B] (0 where it cannot be counted).
-double heap_in_use() {
-#if RUBSIM_HEAP_COUNTED
-  const struct mallinfo2 m = mallinfo2();
-  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
-#else
-  return 0.0;
-#endif
-}
-}  // namespace
+// ---- memory independent of the rows written (issue 7; the heap counter: tests/support/heap.h) ---
 
 TEST_CASE("H5Writer heap use does not grow with the rows written (SWMR)", "[h5][memory]") {
   // Many small series, as in a rig's output: 24 series of 8 columns, 32-row buffers (chunks of
@@ -502,9 +479,9 @@ TEST_CASE("H5Writer heap use does not grow with the rows written (SWMR)", "[h5][
   };
 
   write_rows(0, kWarmRows);
-  const double at_warm = heap_in_use();
+  const double at_warm = test::heap_in_use();
   write_rows(kWarmRows, kRows);
-  const double at_end = heap_in_use();
+  const double at_end = test::heap_in_use();
   const double written = static_cast<double>(kSeries) * (kRows - kWarmRows) * kColumns * 8.0;
   INFO("heap in use: " << at_warm << " B at " << kWarmRows << " rows, " << at_end << " B at "
                        << kRows << " rows; " << written << " B written in between");

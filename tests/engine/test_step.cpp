@@ -31,51 +31,12 @@ Options sink_options() {
   return o;
 }
 
-/// Jeffcott rotor in a ring (the Siconos peer case (C3), forward rub): a spinning 2-DOF linear
-/// body pressed into a fixed ring by a load rotating with the spin, Coulomb friction, with
-/// `unread` extra node frames on the rotor that nothing reads and an optional force element.
+/// The Jeffcott rotor in a ring of tests/support/models.h at dt = 1e-4 s, no output.
 Model ring_rotor(int unread, std::shared_ptr<const ForceElement> element = nullptr) {
-  ModelBuilder b;
-  b.options().dt = 1e-4;
-  b.options().output_interval = 0.0;
-  const double m = 1.0, k = 1e4, c = 2.0, delta = 1e-3, R = 0.05, Omega = 50.0;
-  Eigen::SparseMatrix<double> M(2, 2), D(2, 2), K(2, 2);
-  for (int i = 0; i < 2; ++i) {
-    M.insert(i, i) = m;
-    D.insert(i, i) = c;
-    K.insert(i, i) = k;
-  }
-  const int body =
-      b.add_linear_body("disk", M, D, K, Eigen::Vector2d::Zero(), Eigen::Vector2d(delta, 0.0),
-                        Eigen::Vector2d(0.0, Omega * delta));
-  TimeFunction spin;
-  spin.a = Omega;
-  b.set_spin(body, spin, {}, {}, {});
-  for (int i = 0; i < unread; ++i)
-    b.add_node_frame("unread" + std::to_string(i), body, {0.1 * (i + 1), 0.0, 0.0}, {{0, 1, -1}},
-                     {{-1, -1, -1}}, i % 2 == 0);
-  const int disk = b.add_node_frame("disk-centre", body, Eigen::Vector3d::Zero(), {{0, 1, -1}},
-                                    {{-1, -1, -1}}, true);
-  Contact rub;
-  rub.name = "rub";
-  rub.kind = ContactKind::kCircleInCircle;
-  rub.frame1 = disk;
-  rub.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
-  rub.radius1 = R;
-  rub.radius2 = R + delta;
-  rub.friction = FrictionKind::kPlanar;
-  rub.mu = 0.2;
-  b.add_contact(rub);
-  ExternalLoad load;
-  load.name = "load";
-  load.frame = disk;
-  load.F0 = {30.0, 0.0, 0.0};
-  load.rotating = true;
-  load.Omega_F = Omega;
-  load.phase_F = 0.3;
-  b.add_load(load);
-  if (element) b.add_force_element(std::move(element));
-  return b.build();
+  Options o;
+  o.dt = 1e-4;
+  o.output_interval = 0.0;
+  return test::jeffcott_ring(o, unread, std::move(element));
 }
 
 /// A force element that adds nothing; it names the frames it reads only when given some.

@@ -9,38 +9,19 @@
 //     history (it would grow by >= 8 B per sample if it kept one column of it).
 #include <catch2/catch.hpp>
 #include <cmath>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include "engine/data.h"
 #include "engine/simulate.h"
 #include "rotor/rub_scenarios.h"
 #include "rotor/rub_state.h"
+#include "tests/support/heap.h"
 
 using namespace rubsim;
 using namespace rubsim::rotor;
 
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define RUBSIM_HEAP_COUNTED 1
-#else
-#define RUBSIM_HEAP_COUNTED 0
-#endif
-
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925287;
-
-/// Bytes of heap in use [B] (0 where it cannot be counted).
-double heap_in_use() {
-#if RUBSIM_HEAP_COUNTED
-  const struct mallinfo2 m = mallinfo2();
-  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
-#else
-  return 0.0;
-#endif
-}
 
 /// (RS3)-(RS4) over a whole history, written out as the definitions read (the batch loop before
 /// the classifier went online): gamma given, contact flags and forces given.
@@ -268,9 +249,9 @@ TEST_CASE("rub state online: heap use does not grow with the samples pushed", "[
       c.push(orbit.t(k), orbit.x(k), orbit.y(k), orbit.gamma(k), orbit.contact(k), orbit.la_N(k));
   };
   push(0, kWarm);
-  const double at_warm = heap_in_use();
+  const double at_warm = test::heap_in_use();
   push(kWarm, kSamples);
-  const double at_end = heap_in_use();
+  const double at_end = test::heap_in_use();
   INFO("heap in use: " << at_warm << " B at " << kWarm << " samples, " << at_end << " B at "
                        << kSamples);
   REQUIRE(c.samples() == static_cast<size_t>(kSamples));

@@ -1,6 +1,7 @@
 #include "tests/support/models.h"
 
 #include <memory>
+#include <string>
 
 #include "engine/data.h"
 #include "engine/stages.h"
@@ -378,6 +379,49 @@ Model link_chain(int n, double floor, const Options& options, double L) {
     b.add_contact(c);
     previous_tip = tip;
   }
+  return b.build();
+}
+
+Model jeffcott_ring(const Options& options, int unread, std::shared_ptr<const ForceElement> element) {
+  ModelBuilder b;
+  b.options() = options;
+  const double m = 1.0, k = 1e4, c = 2.0, delta = 1e-3, R = 0.05, Omega = 50.0;
+  Eigen::SparseMatrix<double> M(2, 2), D(2, 2), K(2, 2);
+  for (int i = 0; i < 2; ++i) {
+    M.insert(i, i) = m;
+    D.insert(i, i) = c;
+    K.insert(i, i) = k;
+  }
+  const int body =
+      b.add_linear_body("disk", M, D, K, Eigen::Vector2d::Zero(), Eigen::Vector2d(delta, 0.0),
+                        Eigen::Vector2d(0.0, Omega * delta));
+  TimeFunction spin;
+  spin.a = Omega;
+  b.set_spin(body, spin, {}, {}, {});
+  for (int i = 0; i < unread; ++i)
+    b.add_node_frame("unread" + std::to_string(i), body, {0.1 * (i + 1), 0.0, 0.0}, {{0, 1, -1}},
+                     {{-1, -1, -1}}, i % 2 == 0);
+  const int disk = b.add_node_frame("disk-centre", body, Eigen::Vector3d::Zero(), {{0, 1, -1}},
+                                    {{-1, -1, -1}}, true);
+  Contact rub;
+  rub.name = "rub";
+  rub.kind = ContactKind::kCircleInCircle;
+  rub.frame1 = disk;
+  rub.frame2 = b.add_frame("ring", -1, Eigen::Vector3d::Zero());
+  rub.radius1 = R;
+  rub.radius2 = R + delta;
+  rub.friction = FrictionKind::kPlanar;
+  rub.mu = 0.2;
+  b.add_contact(rub);
+  ExternalLoad load;
+  load.name = "load";
+  load.frame = disk;
+  load.F0 = {30.0, 0.0, 0.0};
+  load.rotating = true;
+  load.Omega_F = Omega;
+  load.phase_F = 0.3;
+  b.add_load(load);
+  if (element) b.add_force_element(std::move(element));
   return b.build();
 }
 

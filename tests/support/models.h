@@ -1,6 +1,8 @@
 // Tiny real models for the tests (no mocks of physics). Each factory returns a ready Model.
 #pragma once
 
+#include <memory>
+
 #include "engine/model.h"
 #include "engine/model_builder.h"
 
@@ -28,6 +30,14 @@ Model slider_crank(double omega0, const Options& options);
 /// Disk (radius R_d, mass m, spin omega0, centre velocity v0 along +y) inside a fixed ring of
 /// radius R_r, in contact at the +x wall with pressing gravity g along +x. Coulomb mu.
 Model disk_in_ring(double mu, double omega0, double v0, const Options& options);
+
+/// Jeffcott rotor in a ring (the Siconos peer case (C3), forward synchronous full annular rub): a
+/// spinning 2-DOF linear body (m 1 kg, k 1e4 N/m, c 2 N s/m, Omega 50 rad/s) pressed into a fixed
+/// ring (clearance 1 mm, disk radius 50 mm) by a 30 N load rotating with the spin, Coulomb
+/// friction mu 0.2; `unread` extra node frames on the rotor that nothing reads and an optional
+/// force element (decision 0005's frame selection).
+Model jeffcott_ring(const Options& options, int unread = 0,
+                    std::shared_ptr<const ForceElement> element = nullptr);
 
 }  // namespace rubsim::test
 
