@@ -212,7 +212,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
   m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
-           "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops"},
+           "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
+           "target_rate_max", "orbit_rate_from_shaft_speed"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -226,6 +227,14 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.k_perm = m.number("k_perm", "N/m", t.k_perm);
   t.A = m.number("A", "m/s", t.A);
   t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
+  t.orbit_rate_from_shaft_speed =
+      m.boolean("orbit_rate_from_shaft_speed", t.orbit_rate_from_shaft_speed);
+  t.target_rate_min = m.number("target_rate_min", "rad/s", t.target_rate_min);
+  t.target_rate_max = m.number("target_rate_max", "rad/s", t.target_rate_max);
+  if (!(t.target_rate_min <= 0.0))
+    m.fail("target_rate_min", "rad/s", "must be <= 0 rad/s, got " + num(t.target_rate_min));
+  if (!(t.target_rate_max >= 0.0))
+    m.fail("target_rate_max", "rad/s", "must be >= 0 rad/s, got " + num(t.target_rate_max));
   positive(m, "T_c", "s", o.cascade.T_c);
   positive(m, "k_perm", "N/m", t.k_perm);
   positive(m, "f_perm", "N", t.f_perm, true);

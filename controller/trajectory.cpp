@@ -42,6 +42,9 @@ void validate(const TrajectoryParams& p, const std::string& owner) {
   if (!(p.v_return > 0.0)) fail("v_return must be > 0 m/s", p.v_return);
   if (!(p.r_a_max > 0.0)) fail("r_a_max must be > 0 m", p.r_a_max);
   if (!(p.rate_min_radius >= 0.0)) fail("rate_min_radius must be >= 0 m", p.rate_min_radius);
+  if (!(p.target_rate_min <= 0.0 && p.target_rate_max >= 0.0))
+    fail("target rate bounds must satisfy target_rate_min <= 0 <= target_rate_max [rad/s]",
+         p.target_rate_min > 0.0 ? p.target_rate_min : p.target_rate_max);
 }
 
 namespace {
@@ -86,6 +89,7 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
   const bool released = !std::isnan(s.below_since) && t - s.below_since >= p.t_release;
   auto activate = [&] {
     s.phase = Phase::kApproach;
+    s.phi_a = s.phi_c;
     s.r_Nd = s.r_N;
     s.t_on = t;
     ++s.activations;
@@ -136,10 +140,26 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
       }
       break;
   }
+  // (C20a) direction of the target.
+  if (s.phase == Phase::kInactive) {
+    s.phi_a = s.phi_c;
+    s.phi_a_dot = s.phi_dot;
+  } else {
+    const double lo = p.target_rate_min * T_c, hi = p.target_rate_max * T_c;
+    const double d = std::remainder(s.phi_c - s.phi_a, 2.0 * M_PI);
+    const double step = std::clamp(d, lo, hi);
+    if (step == d) {  // within the bounds: the measured direction itself
+      s.phi_a = s.phi_c;
+      s.phi_a_dot = std::clamp(s.phi_dot, p.target_rate_min, p.target_rate_max);
+    } else {
+      s.phi_a = std::remainder(s.phi_a + step, 2.0 * M_PI);
+      s.phi_a_dot = step / T_c;
+    }
+  }
   const double rho_min = std::max(-p.r_a_max, p.r_release - p.delta0);
   // (C21a) yield compensation: the bound pulled in by the ring's yield under the rotor's push
   // (in contact only; never below rho_min).
-  const Eigen::Vector2d e_r(std::cos(s.phi_c), std::sin(s.phi_c));
+  const Eigen::Vector2d e_r(std::cos(s.phi_a), std::sin(s.phi_a));
   s.rho_max = 0.0;
   if (p.yield_compensation && s.phase == Phase::kContact)
     s.rho_max = std::max(rho_min, -std::max(0.0, y.r_yield.dot(e_r)));
@@ -154,8 +174,8 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
   }
 
   // (C20) target and its derivatives.
-  const Eigen::Vector2d e(std::cos(s.phi_c), std::sin(s.phi_c)), e_t(-e(1), e(0));
-  const double w = s.phi_dot;
+  const Eigen::Vector2d e(std::cos(s.phi_a), std::sin(s.phi_a)), e_t(-e(1), e(0));
+  const double w = s.phi_a_dot;
   target.r = s.rho * e;
   target.v = rho_dot * e + s.rho * w * e_t;
   target.a = -s.rho * w * w * e + 2.0 * rho_dot * w * e_t;

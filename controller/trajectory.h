@@ -20,6 +20,10 @@
 //         (rho' = r' - r'_Nd, in contact -r'_Nd unless contact_radial_feedforward: then the
 //         actuator loop's velocity term damps the radial motion of rotor and ring together;
 //         rho'' and phi'' neglected)
+//   (C20a) rate-limited direction (target_rate_min/max): phi_a follows phi_c at a rate within
+//         [w_min, w_max]: phi_a,k = phi_a,k-1 + clamp(wrap(phi_c - phi_a,k-1), w_min T_c, w_max T_c),
+//         phi' of (C20) is the rate of phi_a (phi' clamped to the bounds while phi_a follows);
+//         phi_a = phi_c in phase 0 and at the switch-on. e, e_t of (C20), (C21a) use phi_a
 //   (C21) clamp max(-r_a_max, r_release - delta0) <= rho <= 0: the ring centre lies on the ray
 //         opposite the (compensated) rotor direction, so the ring wall in the rotor's direction,
 //         at rho + delta0, is never farther than delta0 from the undeformed rotor centre — the
@@ -71,6 +75,10 @@ struct TrajectoryParams {
   bool orbit_rate_from_shaft_speed = false;  ///< phi' = measured shaft speed Omega instead of (C15)
   bool contact_radial_feedforward = false;   ///< (C20): rho' includes r' in contact too
   bool yield_compensation = true;            ///< (C21a): the bound pulled back by the yield
+  /// (C20a) bounds of the ring target's angular rate [rad/s] (positive: the sense of phi, the
+  /// shaft's spin sense for Omega > 0); -inf / +inf (default): the target direction is phi_c
+  double target_rate_min = -std::numeric_limits<double>::infinity();
+  double target_rate_max = std::numeric_limits<double>::infinity();
 };
 
 /// Throws std::invalid_argument naming `owner` and the parameter if it is not admissible.
@@ -100,6 +108,8 @@ struct TrajectoryState {
   double phi_dot = 0.0;           ///< orbit rate used (filtered phi' or Omega) [rad/s]
   double phi_dot_filtered = 0.0;  ///< filtered phi' of (C15) [rad/s]
   double r_c = 0.0, phi_c = 0.0;  ///< (C16) compensated [m], [rad]
+  double phi_a = 0.0;             ///< (C20a) direction of the ring target [rad]
+  double phi_a_dot = 0.0;         ///< (C20a) its rate [rad/s]
   double r_N = 0.0;               ///< measured |r_r - r_a| [m]
   double r_Nd = 0.0;              ///< desired r_N [m]
   double rho = 0.0;               ///< target ring radius (C20), <= rho_max [m]
