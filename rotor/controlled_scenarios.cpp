@@ -88,6 +88,10 @@ ControlledRubScenario add_controlled_rub_scenario(ModelBuilder& b, RubScenarioSp
   control::CascadeOptions co = o.cascade;
   co.model = control::perturb_bearing_model(bearing_model(bp, rig_options.options.gravity), o.model_error);
   co.trajectory.delta0 = rig_options.clearance;
+  if (o.current_compensation) {  // (C14) with (AB6) fitted over the actuators' range
+    const CurrentMap map = fit_current_map(bp.actuator).map;
+    co.current_compensation = [map](double F, double x) { return map.compensation(F, x); };
+  }
   if (o.hold_concentric)
     co.prescribed_target = [](double) { return control::RingTarget{}; };
   c.controller = b.add_controller(std::make_shared<control::CascadeController>(co), co.T_c, inputs,

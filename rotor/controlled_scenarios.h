@@ -44,6 +44,10 @@ struct ControlledScenarioOptions {
   control::BearingModelPerturbation model_error;  ///< detunes the controller's model (robustness)
   SensorOptions sensors;
   bool hold_concentric = false;              ///< ring held concentric ("without control" [T 4.1])
+  /// The current-command map's compensation i_c(F, x) of [T 3.3, 2.79] (AB6), fitted to the
+  /// linkage's actuators (elements/actuator.h fit_current_map), in the cascade's (C14); false:
+  /// i = F / k_i,lin, the actuators' negative stiffness left to the feedback
+  bool current_compensation = true;
 };
 
 /// What add_controlled_rub_scenario created, on top of the RubScenario.
