@@ -213,7 +213,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
-           "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation"},
+           "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
+           "disturbance_feedforward"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -228,6 +229,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.A = m.number("A", "m/s", t.A);
   t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   o.current_compensation = m.boolean("current_compensation", o.current_compensation);
+  o.cascade.disturbance_feedforward =
+      m.boolean("disturbance_feedforward", o.cascade.disturbance_feedforward);
   t.orbit_rate_from_shaft_speed =
       m.boolean("orbit_rate_from_shaft_speed", t.orbit_rate_from_shaft_speed);
   t.target_rate_min = m.number("target_rate_min", "rad/s", t.target_rate_min);

@@ -42,6 +42,8 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
   if (!(o_.T_c > 0.0))
     throw std::invalid_argument(who + ": T_c must be > 0 s, got " + std::to_string(o_.T_c));
   validate_model(o_.model, who);
+  if (o_.disturbance_feedforward && o_.law != ActuatorLaw::kFeedbackLinearisation)
+    throw std::invalid_argument(who + ": disturbance_feedforward (C8a) needs feedback linearisation");
   control::validate(o_.trajectory, who);
   control::validate(o_.estimator, who);
   for (size_t j = 0; j < 2; ++j) {
@@ -69,6 +71,8 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
   yield_compliance_ = invertible
                           ? Eigen::Matrix2d(o_.model.J * K_q.inverse() * o_.model.J.transpose())
                           : Eigen::Matrix2d::Zero();
+  // (C8a) cancels the (estimated) ring force: no static yield to compensate.
+  if (o_.disturbance_feedforward) yield_compliance_.setZero();
 }
 
 std::unique_ptr<ControllerState> CascadeController::make_state() const {
@@ -139,6 +143,8 @@ void CascadeController::sample(double t, const double* y, int ny, double* u, int
   if (o_.law == ActuatorLaw::kFeedbackLinearisation) {
     s.F = feedback_linearisation(m, gains_, q, s.qd, s.q_d, s.qd_d, s.qdd_d,
                                  o_.acceleration_feedforward);
+    if (o_.disturbance_feedforward && s.estimator.valid)
+      s.F.noalias() -= m.J.transpose() * s.estimator.F_c;  // (C8a)
   } else {
     const bool in_contact = !o_.prescribed_target && s.trajectory.phase == Phase::kContact;
     for (int j = 0; j < 2; ++j)

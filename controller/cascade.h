@@ -10,8 +10,9 @@
 //      or a prescribed target (the tracking runs of [T 2.6.1])
 //   3. (C23) actuator target q_d = r^-1(r_a,d), q'_d = J^-1 r'_a,d, q''_d = J^-1 r''_a,d,
 //      each |q_d| clamped to the stroke (reported)
-//   4. actuator forces: feedback linearisation (C8)-(C11) [T 2.92-2.98] or the PID (C13)
-//      [T 2.82, Table 2.3] with the integral part held in contact
+//   4. actuator forces: feedback linearisation (C8)-(C11) [T 2.92-2.98] (optionally minus the
+//      last contact-force estimate, (C8a)) or the PID (C13) [T 2.82, Table 2.3] with the
+//      integral part held in contact
 //   5. currents (C14) [T 3.3]: i = F / k_i,lin + i_c(F, x), clamped to i_max (reported)
 //   6. contact-force estimate (C24), (C25) [T 4.1] from the load washers and q
 //
@@ -82,6 +83,10 @@ struct CascadeOptions {
   std::array<PolePair, 2> poles{};  ///< per actuator, default -270 +- 50j [T Table 2.4]
   GainDesign gain_design = GainDesign::kSampled;
   bool acceleration_feedforward = true;                 ///< f = 1 in (C9)
+  /// (C8a) feedback linearisation also cancels the contact-force estimate (C24) of the last
+  /// sample: F = (C8) - J^T F_c (a disturbance feedforward; the loop's static yield vanishes, so
+  /// (C21a) acts as if off). Feedback linearisation only.
+  bool disturbance_feedforward = false;
   std::array<PidGains, 2> pid = pid_gains_table_2_3();  ///< (C13); their T_c is replaced by T_c
   ActuatorCoordinates coordinates = ActuatorCoordinates::kMeasured;
   CurrentCompensation current_compensation;  ///< i_c(F, x) of (C14) [A]; empty: 0

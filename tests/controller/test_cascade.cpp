@@ -2,7 +2,9 @@
 // of [T 2.6.1] (a 50 Hz circle of 0.4 mm, with and without a rotating disturbance of contact
 // size; feedback linearisation against the PID of [T Table 2.3]; run by tracking.h, shared with
 // controller/tools/tracking_circle, which writes them to HDF5 for docs/validation.md), current
-// saturation and stroke limit, independence of the engine step, a full catch-rub-release cycle
+// saturation and stroke limit, independence of the engine step, the same tracking on the rig's
+// five-body linkage with its magnetic actuators (FL, PID, FL with the disturbance feedforward
+// (C8a)), a full catch-rub-release cycle
 // of a Jeffcott rotor in the ring (FL and PID, the contact-force estimate against the engine's
 // contact force), the HDF5 columns, no allocation, and the build-time checks.
 #include <algorithm>
@@ -384,4 +386,56 @@ TEST_CASE("wrong sensor counts and periods are refused when the model is built",
   po.T_c = 4e-4;
   CHECK_THROWS_WITH(test::make_bearing_plant(po, c),
                     Catch::Contains("controller 'aab'") && Catch::Contains("T_c"));
+  // (C8a) is a term of feedback linearisation: refused with the PID.
+  CascadeOptions bad = o;
+  bad.law = ActuatorLaw::kPid;
+  bad.disturbance_feedforward = true;
+  CHECK_THROWS_WITH(CascadeController(bad),
+                    Catch::Contains("controller 'aab'") && Catch::Contains("disturbance_feedforward"));
+}
+
+TEST_CASE("tracking of a 50 Hz circle of 0.4 mm on the rig's linkage [T 2.6.1]",
+          "[controller][tracking][rig]") {
+  auto rig = [](ActuatorLaw law, double F_dist, bool feedforward = false) {
+    test::TrackingRun run;
+    run.tweak = [feedforward](CascadeOptions& o) { o.disturbance_feedforward = feedforward; };
+    run.plant = test::TrackingPlant::kRigLinkage;
+    run.law = law;
+    run.F_dist = F_dist;
+    run.dt = 2e-5;
+    return test::track(run);
+  };
+  const TrackingStats fl = rig(ActuatorLaw::kFeedbackLinearisation, 0.0);
+  const TrackingStats pid = rig(ActuatorLaw::kPid, 0.0);
+  const TrackingStats fl_d = rig(ActuatorLaw::kFeedbackLinearisation, test::kContactSizeDisturbance);
+  const TrackingStats pid_d = rig(ActuatorLaw::kPid, test::kContactSizeDisturbance);
+  print("rig: FL, no disturbance", fl);
+  print("rig: PID, no disturbance", pid);
+  print("rig: FL, 50 N rotating disturbance", fl_d);
+  print("rig: PID, 50 N rotating disturbance", pid_d);
+  const TrackingStats ff = rig(ActuatorLaw::kFeedbackLinearisation, 0.0, true);
+  const TrackingStats ff_d = rig(ActuatorLaw::kFeedbackLinearisation, test::kContactSizeDisturbance, true);
+  print("rig: FL + (C8a), no disturbance", ff);
+  print("rig: FL + (C8a), 50 N disturbance", ff_d);
+  std::printf("[tracking] rig target amplitudes x60 %.3f mm, x61 %.3f mm\n", fl.amplitude(0) * 1e3,
+              fl.amplitude(1) * 1e3);
+  // [T Fig. 2.17]: FL tracks both actuators with nearly equal error, here within 5 % of the radius
+  // (the plant is the five-body linkage with the magnetic actuators; the controller's model is its
+  // linearisation (AB11) and the current map its (AB6) fit: plant and model differ).
+  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(0.5));
+  CHECK(fl.peak.maxCoeff() < 0.05 * test::kCircleRadius);
+  // The PID of [T Table 2.3] is unequal on the two actuators ([T Fig. 2.13]: worse on 61; on this
+  // linkage, where 61 carries the ring and has twice the gains, worse on 60 — docs/validation.md).
+  CHECK(std::max(pid.rms(0), pid.rms(1)) > 2.0 * std::min(pid.rms(0), pid.rms(1)));
+  CHECK(pid.rms.maxCoeff() > 2.0 * fl.rms.maxCoeff());
+  // Under the contact-size disturbance FL alone yields by F / (M k0); with the estimate's
+  // feedforward (C8a) the error is cut by more than half, stays nearly equal on both actuators and
+  // is below the PID's worst ([T Figs. 2.14, 2.18]: a significant improvement over the PID).
+  CHECK(ff_d.rms.maxCoeff() < 0.5 * fl_d.rms.minCoeff());
+  CHECK(ff_d.rms(0) / ff_d.rms(1) == Approx(1.0).margin(0.5));
+  CHECK(ff_d.rms.maxCoeff() < 0.7 * pid_d.rms.maxCoeff());
+  // Without the disturbance (C8a) changes the tracking by little (the estimate sees the inertia
+  // the model already cancels), and every run stays below the current limit.
+  CHECK(ff.rms.maxCoeff() < 1.2 * fl.rms.maxCoeff());
+  for (const TrackingStats* r : {&fl, &pid, &fl_d, &pid_d, &ff, &ff_d}) CHECK(r->i_peak < 5.0);
 }

@@ -5,7 +5,11 @@
 #include <memory>
 #include <stdexcept>
 
+#include "elements/active_bearing.h"
+#include "elements/actuator.h"
+#include "elements/elements.h"
 #include "engine/data.h"
+#include "engine/model_builder.h"
 #include "engine/output.h"
 #include "engine/step.h"
 
@@ -18,6 +22,65 @@ control::RingTarget tracking_circle(double t) {
   return control::RingTarget{R * e, R * w * e_t, -R * w * w * e};
 }
 
+namespace {
+
+/// The plant of kRigLinkage: the five-body linkage (its ring frame at the origin), the sensors of
+/// control::CascadeInput (the rotor probes read the ring frame: the prescribed target ignores
+/// them), the controller on the linkage's own model and current map, and (TR2) as a rotating
+/// force on the ring frame.
+struct RigPlant {
+  Model model;
+  control::BearingModel bearing;
+};
+
+TrackingStats track_on(const TrackingRun& run, const Model& model, const control::BearingModel& m);
+
+RigPlant make_rig_plant(const TrackingRun& run, control::CascadeOptions o) {
+  ModelBuilder b;
+  b.options().dt = run.dt;
+  b.options().t_end = run.t_end;
+  b.options().output_interval = run.output_path.empty() ? 0.0 : o.T_c;
+  const ActiveBearingParameters p;
+  const ActiveBearing ab = add_active_bearing(b, p);
+  RigPlant plant;
+  plant.bearing = bearing_model(p);
+  o.model = plant.bearing;
+  const CurrentMap map = fit_current_map(p.actuator).map;
+  o.current_compensation = [map](double F, double x) { return map.compensation(F, x); };
+  std::vector<int> inputs;
+  auto add = [&](const std::string& name, SensorKind kind, int frame_or_element, int axis_or_column) {
+    Sensor s;
+    s.name = "sensors/" + name;
+    s.kind = kind;
+    if (kind == SensorKind::kElementOutput) {
+      s.element = frame_or_element;
+      s.column = axis_or_column;
+    } else {
+      s.frame = frame_or_element;
+      s.axis = axis_or_column;
+    }
+    inputs.push_back(b.add_sensor(s));
+  };
+  add("rotor y", SensorKind::kPosition, ab.ring_frame, 0);
+  add("rotor z", SensorKind::kPosition, ab.ring_frame, 1);
+  add("ring y", SensorKind::kPosition, ab.ring_frame, 0);
+  add("ring z", SensorKind::kPosition, ab.ring_frame, 1);
+  add("x60", SensorKind::kElementOutput, ab.actuator[0], Actuator::kDisplacement);
+  add("x61", SensorKind::kElementOutput, ab.actuator[1], Actuator::kDisplacement);
+  add("F60", SensorKind::kElementOutput, ab.actuator[0], Actuator::kForce);
+  add("F61", SensorKind::kElementOutput, ab.actuator[1], Actuator::kForce);
+  add("shaft speed", SensorKind::kAngularVelocity, ab.ring_frame, 2);
+  if (run.F_dist > 0.0)  // (TR2): -F_dist e(w t) = F_dist e(w t + pi)
+    add_rotating_force(b, "ring load", ab.ring_frame, run.F_dist, kCircleOmega, M_PI);
+  b.add_controller(std::make_shared<control::CascadeController>(o), o.T_c, inputs,
+                   {ab.current[0], ab.current[1]});
+  if (!run.description.empty()) b.set_description(run.description);
+  plant.model = b.build();
+  return plant;
+}
+
+}  // namespace
+
 TrackingStats track(const TrackingRun& run) {
   if (!(run.t_end > 0.0))
     throw std::invalid_argument("tracking run: t_end must be > 0 s, got " +
@@ -28,12 +91,16 @@ TrackingStats track(const TrackingRun& run) {
   if (!(run.F_dist >= 0.0))
     throw std::invalid_argument("tracking run: disturbance amplitude F_dist must be >= 0 N, got " +
                                 std::to_string(run.F_dist) + " N");
-  const control::BearingModel& m = run.model;
   control::CascadeOptions o;
-  o.model = m;
+  o.model = run.model;
   o.law = run.law;
   o.prescribed_target = tracking_circle;
   if (run.tweak) run.tweak(o);
+  if (run.plant == TrackingPlant::kRigLinkage) {
+    RigPlant rig = make_rig_plant(run, o);
+    return track_on(run, rig.model, rig.bearing);
+  }
+  const control::BearingModel& m = run.model;
   auto controller = std::make_shared<control::CascadeController>(o);
   BearingPlantOptions po;
   po.plant = m;
@@ -49,18 +116,25 @@ TrackingStats track(const TrackingRun& run) {
       return Eigen::Vector2d(-F_dist * tracking_circle(t).r / kCircleRadius);
     };
   const BearingPlant plant = make_bearing_plant(po, controller);
-  Data data = make_data(plant.model);
+  return track_on(run, plant.model, m);
+}
+
+namespace {
+
+/// (TR3) of the run on a built plant whose controller 0 is the cascade; m: its model (k_i,lin).
+TrackingStats track_on(const TrackingRun& run, const Model& model, const control::BearingModel& m) {
+  Data data = make_data(model);
   std::unique_ptr<Output> output;
   if (!run.output_path.empty()) {
-    output = std::make_unique<Output>(plant.model, run.output_path);
-    output->write(plant.model, data);
+    output = std::make_unique<Output>(model, run.output_path);
+    output->write(model, data);
   }
   TrackingStats r;
   long samples = 0, n = 0;
   const long steps = std::lround(run.t_end / run.dt);
   for (long s = 0; s < steps; ++s) {
-    step(plant.model, data);
-    if (output && (s + 1) % plant.model.output_every == 0) output->write(plant.model, data);
+    step(model, data);
+    if (output && (s + 1) % model.output_every == 0) output->write(model, data);
     const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
     if (st.samples == samples) continue;
     samples = st.samples;
@@ -84,6 +158,8 @@ TrackingStats track(const TrackingRun& run) {
   r.samples = n;
   return r;
 }
+
+}  // namespace
 
 std::string tracking_line(const std::string& what, const TrackingStats& r) {
   char line[320];

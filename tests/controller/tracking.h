@@ -34,15 +34,24 @@ constexpr double kContactSizeDisturbance = 50.0;    ///< (TR2) F_dist of the tes
 /// (TR1): the ring target at time t [s]: position [m], velocity [m/s], acceleration [m/s^2].
 control::RingTarget tracking_circle(double t);
 
+/// The plant of a tracking run.
+enum class TrackingPlant {
+  kStandIn,     ///< the 2-DOF linkage stand-in with ideal actuators (bearing_plant.h), `model`
+  kRigLinkage,  ///< the rig's five-body linkage with its electromagnetic actuators
+                ///< (elements/active_bearing.h, default ActiveBearingParameters), the controller
+                ///< on its bearing_model() and the (AB6) current map fitted to its actuators
+};
+
 /// One tracking run.
 struct TrackingRun {
+  TrackingPlant plant = TrackingPlant::kStandIn;
   control::ActuatorLaw law = control::ActuatorLaw::kFeedbackLinearisation;
   double F_dist = 0.0;  ///< (TR2) amplitude of the rotating disturbance [N]; 0: none
   double dt = 5e-5;     ///< engine step [s]; T_c = 2e-4 s must be a multiple
   double t_end = 0.3;   ///< [s]
   double window = 0.2;  ///< T_w of (TR3): statistics over the last `window` [s] (10 periods);
                         ///< window >= t_end: every sample, the first at t = 0 included
-  /// The plant's and the controller's model (the test's linkage stand-in).
+  /// The plant's and the controller's model (kStandIn only; kRigLinkage computes its own).
   control::BearingModel model = asymmetric_bearing_model();
   std::function<void(control::CascadeOptions&)> tweak;  ///< changes to the controller; empty: none
   /// HDF5 file (engine/output.h, docs/hdf5-layout.md) with one row per controller sample
@@ -62,8 +71,8 @@ struct TrackingStats {
   std::vector<double> i;  ///< i60, i61 at every sample, from t = 0 [A]
 };
 
-/// Runs the circle (TR1) on the plant of make_bearing_plant with `run.model` as plant and
-/// controller model and returns (TR3). Throws std::invalid_argument naming the quantity for
+/// Runs the circle (TR1) on the plant of `run.plant` (make_bearing_plant with `run.model` as plant
+/// and controller model, or the rig's linkage) and returns (TR3). Throws std::invalid_argument naming the quantity for
 /// t_end <= 0, window <= 0, F_dist < 0 or a window without a sample; ModelError from the build
 /// (e.g. T_c not a multiple of dt); std::runtime_error for trouble with the output file.
 TrackingStats track(const TrackingRun& run);
