@@ -7,9 +7,9 @@
 # The ring is on the active auxiliary bearing (the five-body linkage with its two actuators,
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
-# rubsim (rotor/README.md "Controlled rub scenarios"): 400 and 600 rpm settle into synchronous
-# full annular rub at about 25 N; 200 rpm does NOT settle: partial rub with impacts (24 N mean,
-# 1.4 kN peak in the last revolution).
+# rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub in the
+# second (last) revolution, 17.9 N mean, 20.8 N peak (144 N at the catch); 400 and 600 rpm
+# settle the same way at 18.0 and 19.4 N.
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (2 revolutions) after the load

@@ -7,9 +7,11 @@
 # the gap.
 #
 # rubsim (rotor/README.md "Controlled rub scenarios", docs/validation.md): synchronous full
-# annular rub after the catch, about 25 N against 2.5 kN mean uncontrolled (41 N peak after the
-# first revolution in contact; 351 N at the catch, one step of 1e-4 s), the rotor deflection
-# below the gap from the second revolution on (yield compensation (C21a), docs/controller.md).
+# annular rub from the second revolution in contact, 18.6 N mean, 19.4 N peak in the last
+# revolution against 2.5 kN mean uncontrolled (-99.2 %; 27.5 N peak after the first revolution;
+# 312 N at the catch, one step of 1e-4 s); the rotor deflection 0.298 mm mean, 0.307 mm at most
+# over the last 0.1 s (yield compensation (C21a), docs/controller.md; the actuators' current map
+# with the [T 2.79] compensation, (C14)).
 # `rubsim run` this file with `--twin` naming the uncontrolled twin's result for the reductions.
 options:
   dt: 1.0e-4               # converged: mean and peak contact force within 2 % of dt / 4

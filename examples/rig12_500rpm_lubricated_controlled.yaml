@@ -6,8 +6,12 @@
 # The ring is on the active auxiliary bearing (the five-body linkage with its two actuators,
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
-# rubsim (rotor/README.md "Controlled rub scenarios"): partial rub with impacts (29 N mean, 515 N
-# peak in the last revolution), i.e. rougher than the dry case, against [T]'s "smoother".
+# rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub from the
+# second revolution in contact, 20.7 N mean, 21.9 N peak in the last revolution (26.2 N after the
+# first; 1.5 kN at the catch, one step). Against [T]: the force is a little higher than dry
+# (18.6 N), and the orbit smaller (0.285 mm mean deflection against 0.298 mm; probably the dry
+# friction's moment on the ring, which the controller's force-only model (BM1) does not see and
+# the yield compensation (C21a) therefore leaves uncompensated).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (5 revolutions) after the load
