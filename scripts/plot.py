@@ -799,17 +799,30 @@ class TrackingFile:
     def __init__(self, f, window=None):
         c = Series(f, "controllers/cascade")
         sen = Series(f, "observers/sensors")
-        act = Series(f, "links/actuators")
         self.file = f.filename
         self.t = c.t
-        for s in (sen, act):
+        if "links/actuators" in f:  # the stand-in's ideal actuators: F60, F61
+            act = Series(f, "links/actuators")
+            acts, F = [act], [act.col("F60"), act.col("F61")]
+            self.force_label = "actuator force k_i,lin i [N]"
+        else:  # the rig's linkage: the magnetic actuators' force F (AB1)
+            groups = [g for g in ("links/active_bearing/actuator60", "links/active_bearing/actuator61")
+                      if g in f]
+            if len(groups) != 2:
+                raise PlotError("%s: neither /links/actuators nor the active bearing's "
+                                "/links/active_bearing/actuator60, 61 (a tracking run's file?)"
+                                % self.file)
+            acts = [Series(f, g) for g in groups]
+            F = [a.col("force F") for a in acts]
+            self.force_label = "actuator force F [N]"
+        for s in [sen] + acts:
             if len(s.t) != len(self.t) or not np.array_equal(s.t, self.t):
                 raise PlotError("%s: /%s/data and /controllers/cascade/data have different rows"
                                 % (self.file, s.group))
         self.target = np.column_stack((c.col("r_a,d y"), c.col("r_a,d z")))
         self.ring = np.column_stack((sen.col("ring y"), sen.col("ring z")))
         self.e = np.column_stack((c.col("e60"), c.col("e61")))
-        self.F = np.column_stack((act.col("F60"), act.col("F61")))
+        self.F = np.column_stack(F)
         self.dist = None
         if "links/ring load" in f:
             d = Series(f, "links/ring load")
@@ -893,7 +906,7 @@ def draw_tracking(fig, rows, labels, a):
             title(ax, "Tracking error, actuator %d" % (60 + j), detail)
             ax.axhline(0.0, color="k", lw=0.4)
         ax_F.set_xlabel("time t [s]")
-        ax_F.set_ylabel("actuator force k_i,lin i [N]")
+        ax_F.set_ylabel(run.force_label)
         title(ax_F, "Actuator forces", detail)
         ax_path.grid(True, lw=0.3)
         ax_path.legend(loc="best", fontsize=6)

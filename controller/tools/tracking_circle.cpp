@@ -3,7 +3,9 @@
 //
 // The cascade controller (controller/cascade.h) tracks a prescribed ring target, a circle of
 // 0.4 mm at 50 Hz (TR1) [T Table 2.2], on the linkage stand-in of tests/controller/bearing_plant.h
-// (asymmetric_bearing_model(): actuator 61 carries the ring), with
+// (asymmetric_bearing_model(): actuator 61 carries the ring) or, with --plant rig, on the rig's
+// five-body linkage with its magnetic actuators (TrackingPlant::kRigLinkage; forces in
+// links/active_bearing/actuator60, 61), with
 //   fl.h5               feedback linearisation [T Table 2.4], no disturbance [T Fig. 2.17]
 //   pid.h5              the PID of [T Table 2.3], no disturbance [T Fig. 2.13]
 //   fl_disturbed.h5     FL, a 50 N force rotating with the target on the ring (TR2)
@@ -23,6 +25,7 @@
 // tests/scripts/test_tracking.py.
 //
 //   build/controller/tracking_circle [-o DIR] [--t-end T] [--window W] [--disturbance F]
+//                                    [--plant stand-in|rig]
 //                                                       (defaults: out/tracking, 0.3, 0.2, 50)
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -57,19 +60,22 @@ std::string number(double v) {
   return s.str();
 }
 
-/// The case's name as the test prints it ("FL, no disturbance", "PID, 50 N rotating disturbance").
-std::string case_name(const Case& c, double F_dist) {
-  return std::string(c.law == ActuatorLaw::kPid ? "PID" : "FL") + ", " +
+/// The case's name as the test prints it ("FL, no disturbance", "PID, 50 N rotating disturbance";
+/// on the rig's linkage prefixed "rig: ").
+std::string case_name(const Case& c, double F_dist, bool rig) {
+  return std::string(rig ? "rig: " : "") + (c.law == ActuatorLaw::kPid ? "PID" : "FL") + ", " +
          (c.disturbed ? number(F_dist) + " N rotating disturbance" : "no disturbance");
 }
 
 /// The root attribute `rubsim model`: what was run, as YAML (there is no scenario file).
 std::string description(const Case& c, const rt::TrackingRun& run) {
+  const bool rig = run.plant == rt::TrackingPlant::kRigLinkage;
   std::ostringstream s;
   s << "# rubsim tracking run [T 2.6.1] (controller/tools/tracking_circle, no scenario file):\n"
-    << "# the cascade controller on the linkage stand-in of tests/controller/bearing_plant.h\n"
+    << (rig ? "# the cascade controller on the rig's five-body linkage (elements/active_bearing.h)\n"
+            : "# the cascade controller on the linkage stand-in of tests/controller/bearing_plant.h\n")
     << "tracking:\n"
-    << "  case: \"" << case_name(c, run.F_dist) << "\"\n"
+    << "  case: \"" << case_name(c, run.F_dist, rig) << "\"\n"
     << "  law: "
     << (c.law == ActuatorLaw::kPid ? "PID [T Table 2.3]" : "feedback linearisation [T Table 2.4]")
     << "\n"
@@ -89,6 +95,7 @@ int main(int argc, char** argv) {
       "rotating disturbance) to HDF5"};
   std::string dir = "out/tracking";
   double t_end = 0.3, window = 0.2, F_dist = rt::kContactSizeDisturbance;
+  std::string plant = "stand-in";
   app.add_option("-o,--output-dir", dir, "folder of the four result files (created)")
       ->capture_default_str();
   app.add_option("--t-end", t_end, "end time of each run [s]")->capture_default_str();
@@ -96,7 +103,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--disturbance", F_dist, "amplitude of the rotating disturbance [N]")
       ->capture_default_str();
+  app.add_option("--plant", plant,
+                 "stand-in: the 2-DOF linkage stand-in with ideal actuators (dt 5e-5 s); rig: the "
+                 "rig's five-body linkage with its magnetic actuators (dt 2e-5 s)")
+      ->check(CLI::IsMember({"stand-in", "rig"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  const bool rig = plant == "rig";
   try {
     // The file's row at t = 0 precedes the controller's first sample: the window leaves it out.
     const double T_c = rt::BearingPlantOptions{}.T_c;
@@ -115,13 +128,17 @@ int main(int argc, char** argv) {
     for (const Case& c : kCases) {
       rt::TrackingRun run;
       run.law = c.law;
+      if (rig) {
+        run.plant = rt::TrackingPlant::kRigLinkage;
+        run.dt = 2e-5;  // as the Catch2 test's rig runs
+      }
       run.F_dist = c.disturbed ? F_dist : 0.0;
       run.t_end = t_end;
       run.window = window;
       run.output_path = (std::filesystem::path(dir) / c.file).string();
       run.description = description(c, run);
       const rt::TrackingStats r = rt::track(run);
-      std::printf("%s\n", rt::tracking_line(case_name(c, run.F_dist), r).c_str());
+      std::printf("%s\n", rt::tracking_line(case_name(c, run.F_dist, rig), r).c_str());
       char line[400];
       std::snprintf(line, sizeof line,
                     "[tracking-exact] %s %.17g %.17g %.17g %.17g %.17g %.17g %ld", c.file.c_str(),

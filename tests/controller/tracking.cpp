@@ -10,6 +10,7 @@
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
+#include "engine/stages.h"
 #include "engine/output.h"
 #include "engine/step.h"
 
@@ -31,9 +32,42 @@ namespace {
 struct RigPlant {
   Model model;
   control::BearingModel bearing;
+  std::array<int, 2> actuator{{-1, -1}};  ///< force elements of the actuators (their force F)
 };
 
-TrackingStats track_on(const TrackingRun& run, const Model& model, const control::BearingModel& m);
+/// (TR2) on a frame: the force F(t) in the bearing plane; output F_y, F_z (as the stand-in's
+/// RingLoad, so that plot.py finds links/ring load in either plant's file).
+class FrameLoad : public ForceElement {
+ public:
+  FrameLoad(int frame, std::function<Eigen::Vector2d(double)> F) : frame_(frame), F_(std::move(F)) {}
+  std::string name() const override { return "ring load"; }
+  void add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const override {
+    (void)model;
+    const Eigen::Vector2d F = F_(data.t);
+    add_frame_wrench(data.frames[static_cast<size_t>(frame_)], Eigen::Vector3d(F.x(), F.y(), 0.0),
+                     Eigen::Vector3d::Zero(), h);
+  }
+  bool frames_read(std::vector<int>& frames) const override {
+    frames.push_back(frame_);
+    return true;
+  }
+  std::vector<std::string> output_labels() const override { return {"F_y [N]", "F_z [N]"}; }
+  void output(const Model& model, const Data& data, double* values) const override {
+    (void)model;
+    const Eigen::Vector2d F = F_(data.t);
+    values[0] = F.x();
+    values[1] = F.y();
+  }
+
+ private:
+  int frame_;
+  std::function<Eigen::Vector2d(double)> F_;
+};
+
+/// The actuator forces [N] at the state of `data` (for F_peak of (TR3)).
+using ActuatorForces = std::function<Eigen::Vector2d(const Model&, const Data&)>;
+
+TrackingStats track_on(const TrackingRun& run, const Model& model, const ActuatorForces& forces);
 
 RigPlant make_rig_plant(const TrackingRun& run, control::CascadeOptions o) {
   ModelBuilder b;
@@ -50,7 +84,7 @@ RigPlant make_rig_plant(const TrackingRun& run, control::CascadeOptions o) {
   std::vector<int> inputs;
   auto add = [&](const std::string& name, SensorKind kind, int frame_or_element, int axis_or_column) {
     Sensor s;
-    s.name = "sensors/" + name;
+    s.name = name;  // as the stand-in names them (plot.py reads "ring y", "ring z")
     s.kind = kind;
     if (kind == SensorKind::kElementOutput) {
       s.element = frame_or_element;
@@ -70,8 +104,12 @@ RigPlant make_rig_plant(const TrackingRun& run, control::CascadeOptions o) {
   add("F60", SensorKind::kElementOutput, ab.actuator[0], Actuator::kForce);
   add("F61", SensorKind::kElementOutput, ab.actuator[1], Actuator::kForce);
   add("shaft speed", SensorKind::kAngularVelocity, ab.ring_frame, 2);
-  if (run.F_dist > 0.0)  // (TR2): -F_dist e(w t) = F_dist e(w t + pi)
-    add_rotating_force(b, "ring load", ab.ring_frame, run.F_dist, kCircleOmega, M_PI);
+  const double F_dist = run.F_dist;
+  if (F_dist > 0.0)  // (TR2)
+    b.add_force_element(std::make_shared<FrameLoad>(ab.ring_frame, [F_dist](double t) {
+      return Eigen::Vector2d(-F_dist * tracking_circle(t).r / kCircleRadius);
+    }));
+  plant.actuator = ab.actuator;
   b.add_controller(std::make_shared<control::CascadeController>(o), o.T_c, inputs,
                    {ab.current[0], ab.current[1]});
   if (!run.description.empty()) b.set_description(run.description);
@@ -97,8 +135,17 @@ TrackingStats track(const TrackingRun& run) {
   o.prescribed_target = tracking_circle;
   if (run.tweak) run.tweak(o);
   if (run.plant == TrackingPlant::kRigLinkage) {
-    RigPlant rig = make_rig_plant(run, o);
-    return track_on(run, rig.model, rig.bearing);
+    const RigPlant rig = make_rig_plant(run, o);
+    const std::array<int, 2> act = rig.actuator;
+    return track_on(run, rig.model, [act](const Model& model, const Data& data) {
+      Eigen::Vector2d F;
+      double v[8];
+      for (int j = 0; j < 2; ++j) {
+        model.force_elements[static_cast<size_t>(act[static_cast<size_t>(j)])]->output(model, data, v);
+        F(j) = v[Actuator::kForce];
+      }
+      return F;
+    });
   }
   const control::BearingModel& m = run.model;
   auto controller = std::make_shared<control::CascadeController>(o);
@@ -116,13 +163,17 @@ TrackingStats track(const TrackingRun& run) {
       return Eigen::Vector2d(-F_dist * tracking_circle(t).r / kCircleRadius);
     };
   const BearingPlant plant = make_bearing_plant(po, controller);
-  return track_on(run, plant.model, m);
+  const double k_i = m.k_i_lin;
+  return track_on(run, plant.model, [k_i](const Model&, const Data& data) {
+    const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
+    return Eigen::Vector2d(k_i * st.i);  // the ideal actuators' force
+  });
 }
 
 namespace {
 
-/// (TR3) of the run on a built plant whose controller 0 is the cascade; m: its model (k_i,lin).
-TrackingStats track_on(const TrackingRun& run, const Model& model, const control::BearingModel& m) {
+/// (TR3) of the run on a built plant whose controller 0 is the cascade.
+TrackingStats track_on(const TrackingRun& run, const Model& model, const ActuatorForces& forces) {
   Data data = make_data(model);
   std::unique_ptr<Output> output;
   if (!run.output_path.empty()) {
@@ -145,7 +196,7 @@ TrackingStats track_on(const TrackingRun& run, const Model& model, const control
     const Eigen::Vector2d e = st.q_d - st.q;
     r.rms += e.cwiseAbs2();
     r.peak = r.peak.cwiseMax(e.cwiseAbs());
-    r.F_peak = r.F_peak.cwiseMax((m.k_i_lin * st.i).cwiseAbs());
+    r.F_peak = r.F_peak.cwiseMax(forces(model, data).cwiseAbs());
     r.amplitude = r.amplitude.cwiseMax(st.q_d.cwiseAbs());
     r.i_peak = std::max(r.i_peak, st.i.cwiseAbs().maxCoeff());
     ++n;

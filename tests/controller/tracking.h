@@ -11,8 +11,9 @@
 //         from its centre to the rotor, i.e. to -e for the ring at +e)
 //   (TR3) per actuator j, over the controller's samples t_k >= t_end - T_w:
 //         rms_j = sqrt(mean(e_j^2)), peak_j = max |e_j|, e_j = x_j,d - x_j (the sample's target
-//         and measured actuator coordinate), F_peak,j = max |k_i,lin i_j| (the actuator force),
-//         amplitude_j = max |x_j,d|
+//         and measured actuator coordinate), F_peak,j = max |F_j| (the actuator force:
+//         k_i,lin i_j of the stand-in's ideal actuators, the magnetic force (AB1) on the rig's
+//         linkage), amplitude_j = max |x_j,d|
 #pragma once
 
 #include <Eigen/Core>
