@@ -1,7 +1,7 @@
 // The controlled rub scenarios (rotor/controlled_scenarios.h), short CI variants: the thesis'
 // load cases on the 12 mm rig with the ring on the active auxiliary bearing and the cascade at
 // 5 kHz, against their uncontrolled twins on the stiff mount (rotor/rub_scenarios.h)
-// [T 4.2.2]. (The hammer case [T 4.2.5] does not yet avoid backward whirl under control: see
+// [T 4.2.2], and the contact-force estimate [T 4.1] in the steady rub. (The hammer case [T 4.2.5] does not yet avoid backward whirl under control: see
 // rotor/README.md, "Controlled rub scenarios".)
 //
 // Forces are compared as the rig measures them: the contact impulse over each 5 kHz sample
@@ -34,6 +34,11 @@ struct Outcome {
   double max_current = 0.0;     ///< [A]
   double final_ring = 0.0;      ///< |ring centre| at the end [m]
   int final_phase = -1;         ///< cascade phase at the end (0 inactive)
+  /// Over the last kLate seconds, per 5 kHz window: the mean magnitude of the true contact force
+  /// (normal and friction impulse over the window / window) and of the cascade's estimate (C24)
+  /// at the window's end (which refers to the window before: compared one window late) [N].
+  double late_true_force = 0.0, late_estimate = 0.0;
+  long late_windows = 0;
 };
 
 Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_frame) {
@@ -44,16 +49,32 @@ Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_
   Outcome out;
   const int every = static_cast<int>(std::lround(kWindow / model.options.dt));
   long step = 0;
-  double impulse = 0.0, total = 0.0;
+  double impulse = 0.0, total = 0.0, previous_true = -1.0;
+  Eigen::Vector2d impulse_vector = Eigen::Vector2d::Zero();
   RunOptions ro;  // output (and the observer) every step: see the options below
   ro.observer = [&](const Model& m, const Data& d) {
     if (step++ % every == 0) record(m, d);
     if (d.t <= sc.t_load) return;
-    for (int c : recipe.contacts) impulse += d.La(m.contact_row[static_cast<size_t>(c)]);
+    for (int c : recipe.contacts) {
+      const Eigen::Index row = m.contact_row[static_cast<size_t>(c)];
+      impulse += d.La(row);
+      impulse_vector += Eigen::Vector2d(d.La(row), d.La(row + 1));  // normal, friction
+    }
     if (step % every == 0) {
       out.peak_force = std::max(out.peak_force, impulse / kWindow);
       total += impulse;
       impulse = 0.0;
+      if (controller >= 0 && d.t > m.options.t_end - kLate) {
+        const auto& st = static_cast<const control::CascadeState&>(
+            *d.controllers[static_cast<size_t>(controller)].state);
+        if (previous_true >= 0.0) {  // the estimate of this sample refers to the window before
+          out.late_true_force += previous_true;
+          out.late_estimate += st.estimator.F_c.norm();
+          ++out.late_windows;
+        }
+        previous_true = impulse_vector.norm() / kWindow;
+      }
+      impulse_vector.setZero();
     }
     const double deflection = d.frames[static_cast<size_t>(recipe.disk_frame)].r.head<2>().norm();
     out.max_deflection = std::max(out.max_deflection, deflection);
@@ -62,6 +83,10 @@ Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_
   };
   simulate(model, data, ro);
   out.mean_force = total / (data.t - sc.t_load);
+  if (out.late_windows > 0) {
+    out.late_true_force /= static_cast<double>(out.late_windows);
+    out.late_estimate /= static_cast<double>(out.late_windows);
+  }
   out.summary = classify_rub(history_from(history, sc.t_load)).summary;
   if (ring_frame >= 0) out.final_ring = data.frames[static_cast<size_t>(ring_frame)].r.head<2>().norm();
   if (controller >= 0) {
@@ -111,6 +136,13 @@ TEST_CASE("controlled 12 mm rig, 500 rpm, arising load: backward whirl avoided, 
   // the steady orbit's ripple (the largest deflection of the last 0.1 s is 0.307 mm, the mean
   // 0.298 mm in the full-length example).
   CHECK(k.late_deflection < 1.03 * kGap);
+  // [T 4.1] the contact-force estimate (C24) from the load washers and the actuator motion through
+  // the linkage model, against the engine's contact force (normal and friction) in the steady rub:
+  // within 5 % in the mean (the full-length example: 20.70 N against 20.80 N, rms error 0.98 N).
+  std::printf("[T 4.1] estimate over the last %.1f s: true |F_c| %.2f N, estimate %.2f N (%ld windows)\n",
+              kLate, k.late_true_force, k.late_estimate, k.late_windows);
+  CHECK(k.late_windows > 400);
+  CHECK(k.late_estimate == Approx(k.late_true_force).epsilon(0.05));
 
   // Without the yield compensation the soft actuator loop lets the rotor past the gap.
   ControlledScenarioOptions o;
