@@ -1,8 +1,9 @@
 // The controlled rub scenarios (rotor/controlled_scenarios.h), short CI variants: the thesis'
 // load cases on the 12 mm rig with the ring on the active auxiliary bearing and the cascade at
 // 5 kHz, against their uncontrolled twins on the stiff mount (rotor/rub_scenarios.h)
-// [T 4.2.2], and the contact-force estimate [T 4.1] in the steady rub. (The hammer case [T 4.2.5] does not yet avoid backward whirl under control: see
-// rotor/README.md, "Controlled rub scenarios".)
+// [T 4.2.2], and the contact-force estimate [T 4.1] in the steady rub. (The hammer case [T 4.2.5]
+// does not yet avoid backward whirl under control: see rotor/README.md, "Controlled rub
+// scenarios".)
 //
 // Forces are compared as the rig measures them: the contact impulse over each 5 kHz sample
 // period divided by the period [T 3.4] (la = La / dt of a single step of an impact depends on
