@@ -214,7 +214,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
            "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
-           "disturbance_feedforward"},
+           "disturbance_feedforward", "model_error"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -229,6 +229,21 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.A = m.number("A", "m/s", t.A);
   t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   o.current_compensation = m.boolean("current_compensation", o.current_compensation);
+  if (m.has("model_error")) {  // the controller's model detuned (perturb_bearing_model)
+    const MapReader e = m.sub("model_error", "rub_scenario.active_bearing.model_error");
+    e.allow({"mass", "damping", "stiffness", "gain"}, "the controller's model error");
+    control::BearingModelPerturbation& p = o.model_error;
+    p.mass = e.number("mass", "-", p.mass);
+    p.damping = e.number("damping", "-", p.damping);
+    p.stiffness = e.number("stiffness", "-", p.stiffness);
+    p.gain = e.number("gain", "-", p.gain);
+    for (const auto& [key, v] : {std::pair<const char*, double>{"mass", p.mass},
+                                 {"damping", p.damping},
+                                 {"stiffness", p.stiffness},
+                                 {"gain", p.gain}})
+      if (!(v > -1.0) || !std::isfinite(v))
+        e.fail(key, "-", std::string("must be a finite relative error > -1, got ") + num(v));
+  }
   o.cascade.disturbance_feedforward =
       m.boolean("disturbance_feedforward", o.cascade.disturbance_feedforward);
   t.orbit_rate_from_shaft_speed =

@@ -31,6 +31,18 @@ if(RUBSIM_BUILD_TESTS)
   set_tests_properties(example_sweep_disk_in_ring PROPERTIES
                        FIXTURES_REQUIRED example_sweep_disk_in_ring_clean
                        FIXTURES_SETUP example_sweep_disk_in_ring TIMEOUT 300 LABELS example)
+  # The cascade's robustness to errors in its plant model (9 cases of the 500 rpm controlled run;
+  # the output folder is removed first so that the sweep does not resume an old one).
+  add_test(NAME example_sweep_rig12_robustness_clean
+           COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_out}/rig12_robustness_sweep)
+  set_tests_properties(example_sweep_rig12_robustness_clean PROPERTIES
+                       FIXTURES_SETUP example_sweep_rig12_robustness_clean LABELS example)
+  add_test(NAME example_sweep_rig12_robustness
+           COMMAND rubsim sweep ${studies}/rig12_robustness.sweep.yaml
+                   -o ${studies_out}/rig12_robustness_sweep -j 2 --quiet)
+  set_tests_properties(example_sweep_rig12_robustness PROPERTIES
+                       FIXTURES_REQUIRED example_sweep_rig12_robustness_clean TIMEOUT 300
+                       LABELS example)
   add_test(NAME example_runup_jeffcott
            COMMAND rubsim run ${studies}/jeffcott_runup.yaml -o ${studies_out}/jeffcott_runup.h5
                    --quiet)

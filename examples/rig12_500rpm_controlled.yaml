@@ -40,6 +40,8 @@ rub_scenario:
     T_c: 2.0e-4            # 5 kHz [T 3.4]
     r_limit: 0.15e-3       # activation [T 2.5] [m]
     f_perm: 20             # target contact force [T 2.103] [N]
+    model_error: {mass: 0, damping: 0, stiffness: 0, gain: 0}   # the controller's model detuned:
+                           # relative errors of M, D, C, k_i,lin (studies/rig12_robustness.sweep.yaml)
     displacement_noise: 0  # eddy-current probes [m] (0: ideal sensors)
     force_noise: 0         # load washers [N]
     latency: 0             # [s]

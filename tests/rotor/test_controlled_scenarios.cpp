@@ -155,3 +155,29 @@ TEST_CASE("controlled 12 mm rig, 500 rpm, arising load: backward whirl avoided, 
   CHECK(k0.late_deflection > kGap);    // the ring yields by F / (M k0)
   CHECK(k0.mean_force < k.mean_force);  // ... and pushes less
 }
+
+TEST_CASE("controlled 12 mm rig, 500 rpm: the catch survives +-30 % error in the controller's masses",
+          "[rotor][controlled][robustness]") {
+  // The controller's linkage model (BM1) detuned (perturb_bearing_model): feedback linearisation
+  // cancels a wrong M v + D q' + C q and (C21a) uses a wrong loop compliance; the plant is the
+  // same. Both still avoid backward whirl and keep the mean force at the nominal run's level
+  // (examples/studies/rig12_robustness.sweep.yaml maps mass x gain errors: +30 % mass with -20 %
+  // gain, a loop gain 1.6 times the design, fails into backward whirl).
+  const RubScenarioOptions so = short_run(0.4);
+  const RubScenario free = make_rub_scenario(RubScenarioKind::kRig12SynchronousLoad500rpm, so);
+  const Outcome u = run(free, free.rig.model, -1, -1);
+  for (double error : {-0.3, 0.3}) {
+    ControlledScenarioOptions o;
+    o.model_error.mass = error;
+    const ControlledRubScenario c =
+        make_controlled_rub_scenario(RubScenarioKind::kRig12SynchronousLoad500rpm, so, o);
+    const Outcome k = run(c.scenario, c.scenario.rig.model, c.controller, c.bearing.ring_frame);
+    INFO("mass error " << error);
+    report(error < 0 ? "[T 4.2.2] 500 rpm, controller's masses -30 %"
+                     : "[T 4.2.2] 500 rpm, controller's masses +30 %",
+           u, k);
+    CHECK(k.summary.dominant != RubState::kBackwardWhirl);
+    CHECK(k.mean_force < 0.1 * u.mean_force);
+    CHECK(k.late_deflection < 1.1 * kGap);
+  }
+}
