@@ -14,35 +14,30 @@ if(RUBSIM_BUILD_TESTS)
 endif()
 
 # Parameter studies (examples/studies, docs/sweeps.md), in CI: the short sweep over the
-# disk-in-ring scenario (4 cases, -j 2; its summary feeds the regime-map plot test in tests/app)
-# and the Jeffcott run-up / run-down with its analysis. Started from a clean output folder, so
+# disk-in-ring scenario (4 cases, -j 2; its summary feeds the regime-map plot test in tests/app),
+# the controlled rig's robustness map (9 cases) and the Jeffcott run-up / run-down with its analysis. Started from a clean output folder, so
 # that an edited sweep file is not refused as another sweep.
 if(RUBSIM_BUILD_TESTS)
   enable_testing()
   set(studies ${PROJECT_SOURCE_DIR}/examples/studies)
   set(studies_out ${CMAKE_BINARY_DIR}/examples)
-  add_test(NAME example_sweep_disk_in_ring_clean
-           COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_out}/disk_in_ring_sweep)
-  set_tests_properties(example_sweep_disk_in_ring_clean PROPERTIES
-                       FIXTURES_SETUP example_sweep_disk_in_ring_clean LABELS example)
-  add_test(NAME example_sweep_disk_in_ring
-           COMMAND rubsim sweep ${studies}/disk_in_ring.sweep.yaml
-                   -o ${studies_out}/disk_in_ring_sweep -j 2 --quiet)
-  set_tests_properties(example_sweep_disk_in_ring PROPERTIES
-                       FIXTURES_REQUIRED example_sweep_disk_in_ring_clean
-                       FIXTURES_SETUP example_sweep_disk_in_ring TIMEOUT 300 LABELS example)
-  # The cascade's robustness to errors in its plant model (9 cases of the 500 rpm controlled run;
-  # the output folder is removed first so that the sweep does not resume an old one).
-  add_test(NAME example_sweep_rig12_robustness_clean
-           COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_out}/rig12_robustness_sweep)
-  set_tests_properties(example_sweep_rig12_robustness_clean PROPERTIES
-                       FIXTURES_SETUP example_sweep_rig12_robustness_clean LABELS example)
-  add_test(NAME example_sweep_rig12_robustness
-           COMMAND rubsim sweep ${studies}/rig12_robustness.sweep.yaml
-                   -o ${studies_out}/rig12_robustness_sweep -j 2 --quiet)
-  set_tests_properties(example_sweep_rig12_robustness PROPERTIES
-                       FIXTURES_REQUIRED example_sweep_rig12_robustness_clean TIMEOUT 300
-                       LABELS example)
+  # example_sweep_<name>: `rubsim sweep studies/<name>.sweep.yaml -j 2` into a folder that
+  # example_sweep_<name>_clean removes first; the sweep is a fixture of the tests reading it.
+  function(rubsim_example_sweep name)
+    add_test(NAME example_sweep_${name}_clean
+             COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_out}/${name}_sweep)
+    set_tests_properties(example_sweep_${name}_clean PROPERTIES
+                         FIXTURES_SETUP example_sweep_${name}_clean LABELS example)
+    add_test(NAME example_sweep_${name}
+             COMMAND rubsim sweep ${studies}/${name}.sweep.yaml -o ${studies_out}/${name}_sweep
+                     -j 2 --quiet)
+    set_tests_properties(example_sweep_${name} PROPERTIES
+                         FIXTURES_REQUIRED example_sweep_${name}_clean
+                         FIXTURES_SETUP example_sweep_${name} TIMEOUT 300 LABELS example)
+  endfunction()
+  rubsim_example_sweep(disk_in_ring)
+  # The cascade's robustness to errors in its plant model (9 cases of the 500 rpm controlled run).
+  rubsim_example_sweep(rig12_robustness)
   add_test(NAME example_runup_jeffcott
            COMMAND rubsim run ${studies}/jeffcott_runup.yaml -o ${studies_out}/jeffcott_runup.h5
                    --quiet)
