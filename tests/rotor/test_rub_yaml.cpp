@@ -16,6 +16,7 @@
 #include <string>
 
 #include "app/rotor_scenario.h"
+#include "controller/cascade.h"
 #include "app/scenario.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
@@ -261,4 +262,56 @@ TEST_CASE("rub scenarios: the rig's force elements name their frames, so the ste
   CHECK(touched);
   CHECK((a.q - b.q).lpNorm<Eigen::Infinity>() == 0.0);
   CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
+}
+
+TEST_CASE("rub yaml: the active bearing's keys reach the cascade; bad values name the key",
+          "[rotor][rub][yaml][errors]") {
+  const std::string good = R"(options: {dt: 2.0e-5, t_end: 0.01}
+rub_scenario:
+  rig: 12mm
+  speed: {unit: rpm, kind: constant, a: 500}
+  ring: {clearance: 0.3e-3}
+  contact: {law: set-valued, mu: 0.5}
+  active_bearing:
+    law: feedback-linearisation
+    r_limit: 0.12e-3
+    target_rate_min: -10
+    target_rate_max: 100
+    disturbance_feedforward: true
+    current_compensation: false
+    model_error: {mass: 0.2, gain: -0.1}
+)";
+  const Model m = parse_scenario(good, "bad.yaml");
+  REQUIRE(m.controllers.size() == 1);
+  const auto* cascade =
+      dynamic_cast<const control::CascadeController*>(m.controllers[0].controller.get());
+  REQUIRE(cascade != nullptr);
+  const control::CascadeOptions& o = cascade->options();
+  CHECK(o.trajectory.r_limit == 0.12e-3);
+  CHECK(o.trajectory.target_rate_min == -10.0);
+  CHECK(o.trajectory.target_rate_max == 100.0);
+  CHECK(o.disturbance_feedforward);
+  CHECK(!o.current_compensation);  // i = F / k_i,lin
+  // model_error: the controller's M and k_i,lin against the plant's own linkage model
+  const Model nominal = parse_scenario(
+      replaced(replaced(good, "    model_error: {mass: 0.2, gain: -0.1}\n", ""),
+               "    current_compensation: false\n", ""),
+      "bad.yaml");
+  const auto& o0 =
+      dynamic_cast<const control::CascadeController&>(*nominal.controllers[0].controller).options();
+  CHECK(o0.current_compensation);  // the default: the [T 2.79] surface
+  CHECK(o.model.M.isApprox(1.2 * o0.model.M));
+  CHECK(o.model.k_i_lin == Approx(0.9 * o0.model.k_i_lin));
+  CHECK(o.model.C.isApprox(o0.model.C));
+
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "mass: 0.2", "mass: -1.5"), "bad.yaml"),
+                    Contains("model_error") && Contains("mass") && Contains("> -1"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "mass: 0.2", "masses: 0.2"), "bad.yaml"),
+                    Contains("unknown key 'masses'"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "target_rate_min: -10", "target_rate_min: 5"),
+                                   "bad.yaml"),
+                    Contains("target_rate_min [rad/s]") && Contains("must be <= 0"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(good, "law: feedback-linearisation", "law: pid"), "bad.yaml"),
+      Contains("disturbance_feedforward") && Contains("feedback linearisation"));
 }
