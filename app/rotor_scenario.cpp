@@ -214,7 +214,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
            "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
-           "disturbance_feedforward", "model_error"},
+           "disturbance_feedforward", "model_error", "t_free", "r_free", "t_release",
+           "v_return"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -254,6 +255,14 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
     m.fail("target_rate_min", "rad/s", "must be <= 0 rad/s, got " + num(t.target_rate_min));
   if (!(t.target_rate_max >= 0.0))
     m.fail("target_rate_max", "rad/s", "must be >= 0 rad/s, got " + num(t.target_rate_max));
+  t.t_release = m.number("t_release", "s", t.t_release);
+  t.v_return = m.number("v_return", "m/s", t.v_return);
+  t.t_free = m.number("t_free", "s", t.t_free);  // (C17a)
+  t.r_free = m.number("r_free", "m", t.r_free);
+  positive(m, "t_release", "s", t.t_release, true);
+  positive(m, "v_return", "m/s", t.v_return);
+  positive(m, "t_free", "s", t.t_free, true);
+  positive(m, "r_free", "m", t.r_free);
   positive(m, "T_c", "s", o.cascade.T_c);
   positive(m, "k_perm", "N/m", t.k_perm);
   positive(m, "f_perm", "N", t.f_perm, true);

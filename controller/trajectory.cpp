@@ -45,6 +45,11 @@ void validate(const TrajectoryParams& p, const std::string& owner) {
   if (!(p.target_rate_min <= 0.0 && p.target_rate_max >= 0.0))
     fail("target rate bounds must satisfy target_rate_min <= 0 <= target_rate_max [rad/s]",
          p.target_rate_min > 0.0 ? p.target_rate_min : p.target_rate_max);
+  if (!(p.t_free >= 0.0)) fail("free-orbit release time t_free must be >= 0 s", p.t_free);
+  if (std::isfinite(p.t_free) &&
+      !(p.r_free >= p.r_limit && p.r_free <= p.delta0 - p.contact_tolerance))
+    fail("free-orbit release radius r_free must lie in [r_limit, delta0 - contact_tolerance] m",
+         p.r_free);
 }
 
 namespace {
@@ -87,7 +92,18 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
     s.below_since = std::numeric_limits<double>::quiet_NaN();
   }
   const bool released = !std::isnan(s.below_since) && t - s.below_since >= p.t_release;
+  // (C17a) free orbit: in phase 2, no contact and the rotor inside r_free.
+  if (s.phase == Phase::kContact && s.r < p.r_free && p.delta0 - s.r_N > p.contact_tolerance) {
+    if (std::isnan(s.free_since)) s.free_since = t;
+  } else {
+    s.free_since = std::numeric_limits<double>::quiet_NaN();
+  }
+  const bool free_orbit = !std::isnan(s.free_since) && t - s.free_since >= p.t_free;
+  if (released) s.free_release = false;
+  // (C17), (C17a): switch-on; after a free-orbit release only at the concentric ring's wall.
+  const bool switch_on = s.r > (s.free_release ? p.delta0 - p.contact_tolerance : p.r_limit);
   auto activate = [&] {
+    s.free_release = false;
     s.phase = Phase::kApproach;
     s.phi_a = s.phi_c;
     s.r_Nd = s.r_N;
@@ -96,7 +112,7 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
   };
   switch (s.phase) {
     case Phase::kInactive:
-      if (s.r > p.r_limit) activate();
+      if (switch_on) activate();
       break;
     case Phase::kApproach:
       if (released)
@@ -105,10 +121,16 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
         s.phase = Phase::kContact;
       break;
     case Phase::kContact:
-      if (released) s.phase = Phase::kRelease;
+      if (released) {
+        s.phase = Phase::kRelease;
+      } else if (free_orbit) {
+        s.phase = Phase::kRelease;
+        s.free_release = true;
+        ++s.free_releases;
+      }
       break;
     case Phase::kRelease:
-      if (s.r > p.r_limit) activate();
+      if (switch_on) activate();
       break;
   }
 

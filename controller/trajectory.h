@@ -38,6 +38,12 @@
 //         its target, stays at delta0 from the undeformed rotor centre
 //   (C22) release: rho moves to 0 at v_return, still synchronised with phi_c (separates the
 //         contact and returns the ring to concentric)
+//   (C17a) free-orbit release (t_free finite): 2 --(r < r_free and delta0 - r_N >
+//         contact_tolerance, both for t_free)--> 3: no contact and the rotor's orbit inside the
+//         circle r_free < delta0 for longer than an orbit period — the load is gone (a free orbit
+//         ringing down after a blow, which the concentric ring clears). Latched until r <
+//         r_release for t_release; while latched the switch-on 0 -> 1, 3 -> 1 needs r > delta0 -
+//         contact_tolerance (the rotor at the concentric ring's wall) instead of r > r_limit
 // In phase 0 the target is the concentric position (the actuator loop keeps holding it).
 #pragma once
 
@@ -79,6 +85,9 @@ struct TrajectoryParams {
   /// shaft's spin sense for Omega > 0); -inf / +inf (default): the target direction is phi_c
   double target_rate_min = -std::numeric_limits<double>::infinity();
   double target_rate_max = std::numeric_limits<double>::infinity();
+  /// (C17a) free-orbit release: no contact and r < r_free for this long in phase 2 [s] (inf: off)
+  double t_free = std::numeric_limits<double>::infinity();
+  double r_free = 0.25e-3;  ///< (C17a) [m], in [r_limit, delta0 - contact_tolerance]
 };
 
 /// Throws std::invalid_argument naming `owner` and the parameter if it is not admissible.
@@ -115,6 +124,9 @@ struct TrajectoryState {
   double rho = 0.0;               ///< target ring radius (C20), <= rho_max [m]
   double rho_max = 0.0;           ///< upper bound of rho (C21), (C21a) [m]
   double below_since = std::numeric_limits<double>::quiet_NaN();  ///< r < r_release since [s]
+  double free_since = std::numeric_limits<double>::quiet_NaN();   ///< (C17a) free orbit since [s]
+  bool free_release = false;    ///< (C17a) latch: the last release was a free-orbit release
+  long free_releases = 0;       ///< (C17a) free-orbit releases so far
   bool clamped_gap = false;     ///< (C21) rho <= 0 acted at this sample
   bool clamped_radius = false;  ///< (C21) the lower bound of rho acted at this sample
   double t_on = std::numeric_limits<double>::quiet_NaN();   ///< last switch-on [s]

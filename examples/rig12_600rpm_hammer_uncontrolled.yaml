@@ -4,9 +4,12 @@
 # contact force is very high - up to 3200 N. The deflection of the rotor goes up to 0.5 mm."
 #
 # rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"): backward whirl from the first
-# revolution after the impact, about -18.7 x the spin (187 Hz), peak contact force about 3.9 kN,
-# deflection 0.52 mm. The hammer is a 2 ms rectangular pulse of 500 N along x (1 N s, a light
-# hand-hammer tap; [T] gives no figure).
+# revolution after the impact, -18.6 x the spin (187 Hz), last revolution 4.2 kN peak, 3.47 kN
+# mean. The hammer is a 2 ms rectangular pulse of 135 N along x (0.27 N s, a light hand-hammer
+# tap; [T] gives no figure), the blow of the controlled twin (its header says why). Other blows
+# (rubsim run, this file): 100 N no whirl (4 impacts, 73 N peak); 120, 150, 165 N and 500 N (the
+# blow until session 5) backward whirl r_w -18.6, last revolution peak 3.9-4.4 kN, mean
+# 3.43-3.48 kN: the whirl, not the blow, sets the force.
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12HammerImpact600rpm).
 options:
@@ -23,4 +26,4 @@ rub_scenario:
   contact: {law: set-valued, friction: planar, mu: 0.5, e: 0.0, edge_planes: false}
   drive: {k: 5000, d: 2}
   excitations:
-    - {name: hammer, kind: pulse, at: big-disk, t0: 1.0, force: [500, 0], T: 2.0e-3}
+    - {name: hammer, kind: pulse, at: big-disk, t0: 1.0, force: [135, 0], T: 2.0e-3}

@@ -138,18 +138,21 @@ RubScenarioSpec rub_scenario_spec(RubScenarioKind kind, const RubScenarioOptions
       // a sudden impact is applied on the big disc using a hammer ... the destructive 'backward
       // whirling' with a very high contact force occurs. The contact force is very high - up to
       // 3200 N. The deflection of the rotor goes up to 0.5 mm." Hammer: a 2 ms rectangular
-      // pulse of 500 N (1 N s, a light hand-hammer tap) along x on the big disk.
+      // pulse of 135 N (0.27 N s, a light hand-hammer tap) along x on the big disk: a blow that
+      // brings the free rotor to 0.51 mm, inside the window in which a ring held at the gap can
+      // catch it without whirl ([T 4.2.5] controlled: deflection 0.3 mm; the controlled twin's
+      // header, examples/rig12_600rpm_hammer_controlled.yaml). Uncontrolled it whirls as 500 N did.
       spec = base_spec(rpm_speed(600.0), 0.5, s);
       RubExcitation x;
       x.kind = RubExcitation::Kind::kPulse;
       x.name = "hammer";
       x.at = RigLocation::kBigDisk;
       x.t0 = s.t_load;
-      x.F0 = Eigen::Vector2d(500.0, 0.0);
+      x.F0 = Eigen::Vector2d(135.0, 0.0);
       x.T = 2e-3;
       spec.excitations.push_back(x);
       spec.description =
-          "[T 4.2.5] 12 mm rig, 600 rpm, dry (mu 0.5), hammer 500 N x 2 ms on the big disk";
+          "[T 4.2.5] 12 mm rig, 600 rpm, dry (mu 0.5), hammer 135 N x 2 ms on the big disk";
       break;
     }
     case RubScenarioKind::kRig12RadialPulse11Hz: {

@@ -3,6 +3,7 @@
 // clamp that keeps the rotor deflection within delta0, latency compensation.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "controller/trajectory.h"
@@ -187,4 +188,157 @@ TEST_CASE("inadmissible trajectory parameters are refused with the parameter nam
   p = params();
   p.k_perm = 0.0;
   CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("k_perm"));
+  p = params();
+  p.target_rate_min = 1.0;
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("target_rate_min"));
+  p = params();
+  p.t_free = -1.0;
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("t_free"));
+  p = params();
+  p.t_free = 0.05;
+  p.r_free = 0.295e-3;  // above delta0 - contact_tolerance
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("r_free"));
+  p.r_free = 0.1e-3;  // below r_limit
+  CHECK_THROWS_WITH(validate(p, "c"), Catch::Contains("r_free"));
+  p.r_free = 0.28e-3;
+  CHECK_NOTHROW(validate(p, "c"));
+}
+
+TEST_CASE("(C20a) with target_rate_min 0 the target direction never turns backward",
+          "[controller][trajectory]") {
+  TrajectoryParams p = params();
+  p.target_rate_min = 0.0;
+  TrajectoryState s;
+  RingTarget target;
+  // A backward orbit (-200 rad/s, as the free orbit after the hammer blow) of 0.2 mm: the
+  // target direction phi_a stays where it was switched on; it moves only forward, by the
+  // wrap-around step once the rotor is more than pi behind (then onto phi_c itself).
+  const double w = -200.0;
+  double phi_a_prev = 0.0;
+  int forward_steps = 0;
+  for (int k = 0; k < 500; ++k) {
+    const double t = k * kTc;
+    TrajectoryMeasurement y;
+    y.r_r = orbit(0.2e-3, w, t);
+    y.r_a = target.r;
+    trajectory_update(p, kTc, t, y, s, target);
+    if (k == 0) {
+      REQUIRE(s.phase == Phase::kApproach);
+      phi_a_prev = s.phi_a;
+      continue;
+    }
+    const double step = std::remainder(s.phi_a - phi_a_prev, 2.0 * M_PI);
+    CHECK(step >= 0.0);
+    CHECK(s.phi_a_dot >= 0.0);
+    if (step > 0.0) {
+      ++forward_steps;
+      CHECK(std::remainder(s.phi_a - s.phi_c, 2.0 * M_PI) == Approx(0.0).margin(1e-12));
+    }
+    phi_a_prev = s.phi_a;
+  }
+  // 0.1 s at 200 rad/s: 20 rad, the rotor passes pi behind the target six times.
+  CHECK(forward_steps >= 5);
+  CHECK(forward_steps <= 7);
+  // Default bounds: the direction is phi_c at every sample.
+  p.target_rate_min = -std::numeric_limits<double>::infinity();
+  TrajectoryState s2;
+  for (int k = 0; k < 100; ++k) {
+    TrajectoryMeasurement y;
+    y.r_r = orbit(0.2e-3, w, k * kTc);
+    trajectory_update(p, kTc, k * kTc, y, s2, target);
+    CHECK(s2.phi_a == s2.phi_c);
+  }
+}
+
+namespace {
+
+/// A catch (0.35 mm, ring wall met), then a backward free orbit of radius r_free_orbit clear of
+/// the ring (measured ring centre at the origin: r_N = r < delta0); the state after `samples`.
+TrajectoryState catch_then_free_orbit(const TrajectoryParams& p, double r_free_orbit, int samples,
+                                      std::vector<Phase>* phases = nullptr) {
+  TrajectoryState s;
+  RingTarget target;
+  const double w = -200.0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = k * kTc;
+    TrajectoryMeasurement y;
+    // In contact for 0.02 s: the rotor at the ring wall (r_N = delta0); then the free orbit.
+    if (t < 0.02) {
+      y.r_r = orbit(0.35e-3, w, t);
+      y.r_a = y.r_r - p.delta0 * y.r_r.normalized();
+    } else {
+      y.r_r = orbit(r_free_orbit, w, t);
+    }
+    trajectory_update(p, kTc, t, y, s, target);
+    if (phases && (phases->empty() || phases->back() != s.phase)) phases->push_back(s.phase);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("(C17a) a free orbit inside r_free without contact for t_free releases, latched",
+          "[controller][trajectory]") {
+  TrajectoryParams p = params();
+  p.t_free = 0.05;
+  p.r_free = 0.28e-3;
+  p.v_return = 0.01;
+  // The free orbit at 0.25 mm (above r_limit, inside r_free): released after t_free, the ring
+  // back at the centre, and no switch-on again although r > r_limit (the latch: the switch-on
+  // needs the rotor at the concentric ring's wall, r > delta0 - contact_tolerance).
+  std::vector<Phase> phases;
+  const TrajectoryState s = catch_then_free_orbit(p, 0.25e-3, 1500, &phases);
+  CHECK(phases == std::vector<Phase>{Phase::kApproach, Phase::kContact, Phase::kRelease,
+                                     Phase::kInactive});  // switched on at the first sample
+  CHECK(s.activations == 1);
+  CHECK(s.free_releases == 1);
+  CHECK(s.free_release);
+  CHECK(s.rho == 0.0);
+  CHECK(s.t_off > 0.02 + p.t_free);
+  // Released at t_free after the orbit became free (the first free sample is at 0.02 s): the
+  // return takes rho / v_return <= 0.2 mm / 0.01 m/s = 0.02 s more.
+  CHECK(s.t_off <= 0.02 + p.t_free + 0.02 + 2 * kTc);
+  // Outside r_free (0.29 mm): no release, contact phase kept (no contact but the orbit too
+  // close to the wall for the concentric ring).
+  const TrajectoryState s2 = catch_then_free_orbit(p, 0.29e-3, 1500);
+  CHECK(s2.phase == Phase::kContact);
+  CHECK(s2.free_releases == 0);
+  // Default (t_free = inf): the contact phase is kept.
+  TrajectoryParams q = params();
+  const TrajectoryState s3 = catch_then_free_orbit(q, 0.25e-3, 1500);
+  CHECK(s3.phase == Phase::kContact);
+  CHECK(s3.free_releases == 0);
+}
+
+TEST_CASE(
+    "(C17a) after a free-orbit release the rotor at the ring wall switches on again, "
+    "r < r_release for t_release clears the latch",
+    "[controller][trajectory]") {
+  TrajectoryParams p = params();
+  p.t_free = 0.05;
+  p.r_free = 0.28e-3;
+  TrajectoryState s = catch_then_free_orbit(p, 0.25e-3, 1500);
+  REQUIRE(s.phase == Phase::kInactive);
+  REQUIRE(s.free_release);
+  RingTarget target;
+  double t = 1500 * kTc;
+  // A new load: the rotor reaches the concentric ring's wall: switch-on within one sample.
+  TrajectoryMeasurement y;
+  y.r_r = orbit(p.delta0 - 0.5 * p.contact_tolerance, 100.0, t);
+  trajectory_update(p, kTc, t, y, s, target);
+  CHECK(s.phase == Phase::kApproach);
+  CHECK(s.activations == 2);
+  CHECK_FALSE(s.free_release);
+  // The latch is cleared by r < r_release for t_release: then r_limit switches on again.
+  TrajectoryState s2 = catch_then_free_orbit(p, 0.25e-3, 1500);
+  for (int k = 0; k < 100; ++k) {  // 0.02 s > t_release at 0.05 mm
+    t += kTc;
+    y.r_r = orbit(0.05e-3, 100.0, t);
+    trajectory_update(p, kTc, t, y, s2, target);
+  }
+  CHECK_FALSE(s2.free_release);
+  t += kTc;
+  y.r_r = orbit(0.2e-3, 100.0, t);
+  trajectory_update(p, kTc, t, y, s2, target);
+  CHECK(s2.phase == Phase::kApproach);
 }

@@ -283,6 +283,9 @@ TEST_CASE("rub scenarios: the Hunt-Crossley rub approaches the set-valued one as
     so.alpha = 5.0;
     RubScenarioSpec spec = rub_scenario_spec(RubScenarioKind::kRig12HammerImpact600rpm, so);
     spec.options.friction = FrictionKind::kSpatial;
+    // A 500 N blow (the preset's 135 N whirls too, but settles later than this short run ends):
+    // the whirl is established within the first revolution, so both laws are compared in it.
+    spec.excitations[0].F0 = Eigen::Vector2d(500.0, 0.0);
     const RubScenario sc = build_rub_scenario(spec);
     const Run r = run(sc);
     const RubClassification c = classify_rub(history_from(r.history, sc.t_load));
