@@ -215,7 +215,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
            "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
            "disturbance_feedforward", "model_error", "t_free", "r_free", "t_release",
-           "v_return"},
+           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -230,6 +230,18 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.A = m.number("A", "m/s", t.A);
   t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   o.current_compensation = m.boolean("current_compensation", o.current_compensation);
+  if (m.has("poles")) {  // (C10), (C11): the pole pair a +- j b of both actuators [T Table 2.4]
+    const MapReader pm = m.sub("poles", "rub_scenario.active_bearing.poles");
+    pm.allow({"a", "b"}, "the actuator loop's poles");
+    for (control::PolePair& pp : o.cascade.poles) {
+      pp.a = pm.number("a", "1/s", pp.a);
+      pp.b = pm.number("b", "1/s", pp.b);
+    }
+    if (!(o.cascade.poles[0].a < 0.0))
+      pm.fail("a", "1/s", "must be < 0 1/s (a stable loop), got " + num(o.cascade.poles[0].a));
+    if (!(o.cascade.poles[0].b >= 0.0))
+      pm.fail("b", "1/s", "must be >= 0 1/s, got " + num(o.cascade.poles[0].b));
+  }
   if (m.has("model_error")) {  // the controller's model detuned (perturb_bearing_model)
     const MapReader e = m.sub("model_error", "rub_scenario.active_bearing.model_error");
     e.allow({"mass", "damping", "stiffness", "gain"}, "the controller's model error");
@@ -263,6 +275,21 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   positive(m, "v_return", "m/s", t.v_return);
   positive(m, "t_free", "s", t.t_free, true);
   positive(m, "r_free", "m", t.r_free);
+  // (C26) the synchronous orbit filter (docs/controller.md).
+  o.cascade.orbit_filter = m.choice("orbit_filter", {"off", "synchronous"}, "off") == "synchronous"
+                               ? control::OrbitFilter::kSynchronous
+                               : control::OrbitFilter::kOff;
+  control::SynchronousFilterParams& sf = o.cascade.synchronous_filter;
+  sf.tau = m.number("orbit_filter_tau", "s", sf.tau);
+  positive(m, "orbit_filter_tau", "s", sf.tau);
+  sf.sections = m.integer("orbit_filter_sections", sf.sections);
+  if (!(sf.sections >= 1 && sf.sections <= control::SynchronousFilterParams::kMaxSections))
+    m.fail("orbit_filter_sections", "",
+           "must lie in 1 ... " + std::to_string(control::SynchronousFilterParams::kMaxSections) +
+               ", got " + std::to_string(sf.sections));
+  if (o.cascade.orbit_filter == control::OrbitFilter::kOff &&
+      (m.has("orbit_filter_tau") || m.has("orbit_filter_sections")))
+    m.fail_here("orbit_filter_tau and orbit_filter_sections need 'orbit_filter: synchronous'");
   positive(m, "T_c", "s", o.cascade.T_c);
   positive(m, "k_perm", "N/m", t.k_perm);
   positive(m, "f_perm", "N", t.f_perm, true);

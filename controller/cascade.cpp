@@ -45,6 +45,7 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
   if (o_.disturbance_feedforward && o_.law != ActuatorLaw::kFeedbackLinearisation)
     throw std::invalid_argument(who + ": disturbance_feedforward (C8a) needs feedback linearisation");
   control::validate(o_.trajectory, who);
+  if (o_.orbit_filter == OrbitFilter::kSynchronous) control::validate(o_.synchronous_filter, who);
   control::validate(o_.estimator, who);
   for (size_t j = 0; j < 2; ++j) {
     o_.pid[j].T_c = o_.T_c;
@@ -110,13 +111,17 @@ void CascadeController::sample(double t, const double* y, int ny, double* u, int
   s.q = q;
   s.started = true;
   s.Omega = y[In::kShaftSpeed];
+  s.r_measured = r_r.norm();
 
-  // 2. Target trajectory (C15)-(C22), or the prescribed target.
+  // 2. (C26) the synchronous component of the orbit, then the target trajectory (C15)-(C22), or
+  // the prescribed target.
+  const bool filtered = o_.orbit_filter == OrbitFilter::kSynchronous;
+  if (filtered) synchronous_filter_update(o_.synchronous_filter, T, r_r, s.Omega, s.orbit_filter);
   if (o_.prescribed_target) {
     s.target = o_.prescribed_target(t);
   } else {
     TrajectoryMeasurement meas;
-    meas.r_r = r_r;
+    meas.r_r = filtered ? s.orbit_filter.r_1x : r_r;
     meas.r_a = r_a;
     meas.Omega = s.Omega;
     if (s.estimator.valid) meas.r_yield = yield_compliance_ * s.estimator.F_c;  // (C21a)
@@ -169,30 +174,34 @@ void CascadeController::sample(double t, const double* y, int ny, double* u, int
 }
 
 std::vector<std::string> CascadeController::output_labels() const {
-  return {"phase [-]",
-          "active [-]",
-          "r_r [m]",
-          "r_N [m]",
-          "r_Nd [m]",
-          "r_a,d y [m]",
-          "r_a,d z [m]",
-          "x60_d [m]",
-          "x61_d [m]",
-          "e60 [m]",
-          "e61 [m]",
-          "F_c,y est [N]",
-          "F_c,z est [N]",
-          "|F_c| est [N]",
-          "F60 cmd [N]",
-          "F61 cmd [N]",
-          "i60 [A]",
-          "i61 [A]",
-          "sat60 [-]",
-          "sat61 [-]",
-          "gap clamp [-]",
-          "stroke clamp [-]",
-          "orbit rate [rad/s]",
-          "Omega [rad/s]"};
+  std::vector<std::string> labels{"phase [-]",
+                                  "active [-]",
+                                  "r_r [m]",
+                                  "r_N [m]",
+                                  "r_Nd [m]",
+                                  "r_a,d y [m]",
+                                  "r_a,d z [m]",
+                                  "x60_d [m]",
+                                  "x61_d [m]",
+                                  "e60 [m]",
+                                  "e61 [m]",
+                                  "F_c,y est [N]",
+                                  "F_c,z est [N]",
+                                  "|F_c| est [N]",
+                                  "F60 cmd [N]",
+                                  "F61 cmd [N]",
+                                  "i60 [A]",
+                                  "i61 [A]",
+                                  "sat60 [-]",
+                                  "sat61 [-]",
+                                  "gap clamp [-]",
+                                  "stroke clamp [-]",
+                                  "orbit rate [rad/s]",
+                                  "Omega [rad/s]"};
+  // (C26): r_r above is then |r_1x|; the measured deflection and r_1x follow.
+  if (o_.orbit_filter == OrbitFilter::kSynchronous)
+    labels.insert(labels.end(), {"|r_r| measured [m]", "r_1x y [m]", "r_1x z [m]"});
+  return labels;
 }
 
 std::string CascadeController::summary(const ControllerState& state) const {
@@ -237,6 +246,11 @@ void CascadeController::output(const ControllerState& state, double* v) const {
   v[21] = s.stroke_clamped[0] || s.stroke_clamped[1] ? 1.0 : 0.0;
   v[22] = tr.phi_dot;
   v[23] = s.Omega;
+  if (o_.orbit_filter == OrbitFilter::kSynchronous) {
+    v[24] = s.r_measured;
+    v[25] = s.orbit_filter.r_1x(0);
+    v[26] = s.orbit_filter.r_1x(1);
+  }
 }
 
 }  // namespace rubsim::control

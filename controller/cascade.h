@@ -4,7 +4,9 @@
 //
 //   1. actuator coordinates q: measured (actuator probes), or from the ring probes through the
 //      bearing model's inverse kinematics (BM2); q' by (C12)
-//   2. activation and target trajectory (C15)-(C22) [T 2.5]: ring target r_a,d, r'_a,d, r''_a,d
+//   2. optionally the synchronous component r_1x of the rotor centre (C26) (orbit_filter), which
+//      then replaces the measured rotor centre in the trajectory;
+//      activation and target trajectory (C15)-(C22) [T 2.5]: ring target r_a,d, r'_a,d, r''_a,d
 //      (the yield of (C21a) from the last sample's contact-force estimate and the loop's
 //      static compliance J K_q^-1 J^T);
 //      or a prescribed target (the tracking runs of [T 2.6.1])
@@ -32,6 +34,7 @@
 #include "controller/bearing_model.h"
 #include "controller/contact_force_estimate.h"
 #include "controller/pid.h"
+#include "controller/synchronous_filter.h"
 #include "controller/trajectory.h"
 #include "engine/control.h"
 
@@ -72,6 +75,12 @@ enum class ActuatorCoordinates {
   kFromRing,  ///< q = r^-1(r_a) from the ring probes (BM2)
 };
 
+/// The rotor centre the trajectory (C15)-(C22) sees.
+enum class OrbitFilter {
+  kOff,          ///< the measured rotor centre (default)
+  kSynchronous,  ///< its synchronous (1x) component at the shaft angle (C26)
+};
+
 /// PID gains of [T Table 2.3] in SI units: P 600 / 1200 N/mm, I 1000 N/(mm s), D 1.2 / 2.4 N s/mm.
 std::array<PidGains, 2> pid_gains_table_2_3();
 
@@ -91,6 +100,10 @@ struct CascadeOptions {
   ActuatorCoordinates coordinates = ActuatorCoordinates::kMeasured;
   CurrentCompensation current_compensation;  ///< i_c(F, x) of (C14) [A]; empty: 0
   TrajectoryParams trajectory;
+  /// (C26): with kSynchronous the activation and the target follow the 1x component of the
+  /// orbit; r_N of (C15) is then the distance of the ring centre from that component's centre
+  OrbitFilter orbit_filter = OrbitFilter::kOff;
+  SynchronousFilterParams synchronous_filter;  ///< (C26) time constant and sections
   EstimatorParams estimator;
   /// When set, replaces step 2: the ring target at time t (the activation and phases are skipped,
   /// `active` reads 1) — the tracking runs of [T 2.6.1]. Must not allocate.
@@ -100,7 +113,8 @@ struct CascadeOptions {
 /// The controller's state in Data (engine/control.h): every intermediate of the last sample.
 struct CascadeState : ControllerState {
   TrajectoryState trajectory;
-  RingTarget target;  ///< ring target of the last sample
+  SynchronousFilterState orbit_filter;  ///< (C26), updated only with OrbitFilter::kSynchronous
+  RingTarget target;                    ///< ring target of the last sample
   std::array<PidState, 2> pid{};
   EstimatorState estimator;
   bool started = false;
@@ -114,6 +128,7 @@ struct CascadeState : ControllerState {
   std::array<bool, 2> saturated{{false, false}};       ///< current clamp acted at this sample
   std::array<bool, 2> stroke_clamped{{false, false}};  ///< |q_d| clamped to the stroke
   double Omega = 0.0;                                  ///< measured shaft speed [rad/s]
+  double r_measured = 0.0;                             ///< measured |r_r| [m]
   // Counters over the run (reports).
   std::array<long, 2> saturated_samples{{0, 0}};
   long gap_clamp_samples = 0;

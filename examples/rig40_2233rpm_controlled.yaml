@@ -4,17 +4,29 @@
 # 1.0 s. [T]: uncontrolled partial rub up to 600 N, deflection about 0.3 mm; controlled,
 # synchronous full annular rub with 20-120 N and the deflection below 0.16 mm.
 # Measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
-# rubsim: NOT reproduced. The drive's 3rd-order load drives a free 3x orbit of 0.245-0.267 mm
-# before the exciter (0.5-1.0 s); with r_limit = 0.15 mm the cascade switched on and off on it
-# (53 activations, 14.7 kN peak). r_limit is therefore set above that orbit ([T 2.5]: the
-# controller is not activated during normal operation): no activation before the load, the
-# first 2 ms after it ([T 4.1.2]: "a few milliseconds after the arising of the unbalance").
-# Measured (dt 2e-5, --twin of the uncontrolled file): 8 activations, partial rub with impacts,
-# peak 7.96 kN, mean 87.9 N against 122 N from the first contact (-28 %), deflection up to
-# 0.32 mm. What is left: the rotor's orbit under the load is the 3x (112 Hz) circle plus the 1x
-# exciter response, which passes within 0.01 mm of the centre; the cascade (a synchronous
-# tracker behind a ~43 Hz actuator loop) cannot follow it. With the exciter's 1x orbit alone the
-# same cascade reaches synchronous full annular rub at 81-91 N.
+# rubsim: on the raw rotor centre NOT reproduced. The drive's 3rd-order load drives a free 3x
+# orbit of 0.245-0.267 mm before the exciter (0.5-1.0 s); the exciter's 1x response under the load
+# is only about 0.1 mm. On the raw rotor centre the cascade (a synchronous tracker behind a ~43 Hz
+# actuator loop) chases the 3x: with r_limit = 0.15 mm 53 activations, 14.7 kN peak; with r_limit
+# = 0.29 mm (above the 3x orbit) 8 activations, partial rub with impacts, peak 7.96 kN, mean
+# 87.9 N against 122 N (-28 %), deflection up to 0.32 mm, no contact at the end.
+# Here the cascade follows the synchronous (1x) component of the orbit, (C26) of
+# docs/controller.md (orbit_filter, two sections of 5.5 ms): the 3x leaves |r_1x| below 0.035 mm
+# before the load, so r_limit is set to 0.06 mm, below the 1x response (0.15 mm is never reached:
+# no activation; 0.1 mm switches on at 1.032 s, 17 ms later, with the same steady rub and a 3.8 kN
+# catch), and the ring wall may push the 1x down to r_release = 0.01 mm. Measured (dt 2e-5,
+# --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)):
+# 1 activation at 1.015 s, partial rub in all 21 revolutions from the first contact (the last:
+# contact 47 %, 5 impacts, 742 N peak, 74 N mean), 5.2 kN at the catch, mean 71 N against 126 N
+# (-44 %), deflection 0.215 mm at most after 1.1 s, 0.155 mm mean over the last 0.3 s ([T]:
+# synchronous full annular rub at 20-120 N, below 0.16 mm). NOT reproduced: the rotor keeps a 3x
+# of about 0.14 mm in contact, which the ring (a stiff position loop) does not follow. Without
+# the compensation (`current_compensation: false`: the actuators' negative stiffness left in the
+# loop, which the model lacks) the same file holds synchronous full annular rub in 18 of 21
+# revolutions (permanent contact from 1.084 s, 6-262 N over the last 0.3 s, 111 N mean in the
+# last revolution, -15 %), but only for tau 5.0-6.0 ms (4.8 ms: 8 revolutions, 4.5 and 7 ms: 3,
+# 10 ms: none; session 5 helper's scan); no pole pair of the compensated loop (a = -40 ... -350
+# 1/s) gives it. Open (issue 5).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6
@@ -35,7 +47,11 @@ rub_scenario:
     control: cascade       # or hold-concentric: the ring held at the centre by the actuators
     law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]; or pid [T Table 2.3]
     T_c: 2.0e-4            # 5 kHz [T 3.4]
-    r_limit: 0.29e-3       # activation [T 2.5] [m]: above the 0.267 mm pre-load 3x orbit
+    orbit_filter: synchronous   # (C26): activation and target on the 1x component of the orbit
+    orbit_filter_tau: 0.0055    # [s] per section (5-6 ms work, see the header)
+    orbit_filter_sections: 2
+    r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
+    r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
     f_perm: 20             # target contact force [T 2.103] [N]
     displacement_noise: 0  # eddy-current probes [m] (0: ideal sensors)
     force_noise: 0         # load washers [N]

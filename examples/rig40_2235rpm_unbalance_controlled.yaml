@@ -4,10 +4,19 @@
 # bearing's 500 N synchronous load) at 1.0 s. [T]: uncontrolled partial rub up to 700 N; the
 # controller switches on a few milliseconds after the load and holds synchronous full annular rub,
 # the contact force reduced by 87 %.
-# rubsim: NOT reproduced (see rig40_2233rpm_controlled.yaml). With r_limit = 0.15 mm below the
-# drive's 0.25-0.27 mm pre-load 3x orbit: 38 activations, peak 18.3 kN against 846 N. With
-# r_limit = 0.29 mm (no activation before the load, [T 2.5]): 7 activations, partial rub with
-# impacts, peak 8.69 kN, mean 95.3 N against 142 N uncontrolled (-33 %), deflection up to 0.32 mm.
+# rubsim: on the raw rotor centre not reproduced: with r_limit = 0.15 mm below the drive's
+# 0.25-0.27 mm pre-load 3x orbit 38 activations, peak 18.3 kN against 846 N; with r_limit =
+# 0.29 mm (no activation before the load, [T 2.5]) 7 activations, partial rub with impacts, peak
+# 8.69 kN, mean 95.3 N against 142 N uncontrolled (-33 %), deflection up to 0.32 mm. Here, as in
+# rig40_2233rpm_controlled.yaml (see there, also for how narrow the tuning is), the cascade
+# follows the synchronous component of the orbit (C26) (orbit_filter, two sections of 5.5 ms,
+# r_limit 0.06 mm on |r_1x|, r_release 0.01 mm). Measured (dt 2e-5, --twin of the uncontrolled
+# file; the current map with the [T 2.79] compensation): 1 activation at 1.014 s, partial rub in
+# all 21 revolutions (the last: contact 46 %, 5 impacts, 499 N peak, 66 N mean), 8.6 kN at the
+# catch, mean 74 N against 133 N (-45 %; [T] -87 %), deflection 0.211 mm at most after 1.1 s,
+# 0.153 mm mean over the last 0.3 s. Without the compensation: synchronous full annular rub in
+# 19 of 21 revolutions, 105 N mean (-21 %), in the same narrow band of tau as
+# rig40_2233rpm_controlled.yaml. Open (issue 5).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (22 revolutions) after the unbalance
@@ -20,5 +29,9 @@ rub_scenario:
     control: cascade
     law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]
     T_c: 2.0e-4            # 5 kHz [T 3.4]
-    r_limit: 0.29e-3       # activation [T 2.5] [m]: above the 0.267 mm pre-load 3x orbit
+    orbit_filter: synchronous   # (C26): activation and target on the 1x component of the orbit
+    orbit_filter_tau: 0.0055    # [s] per section (5-6 ms work, see rig40_2233rpm_controlled.yaml)
+    orbit_filter_sections: 2
+    r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
+    r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
     f_perm: 20             # target contact force [T 2.103] [N]

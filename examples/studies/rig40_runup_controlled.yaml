@@ -9,6 +9,14 @@
 # rig40_runup.yaml: r_limit 0.15 mm 80 activations, peak 18.5 kN, mean 96 N (-35 %); r_limit
 # 0.29 mm 35 activations, peak 10.9 kN, mean 53 N against 152 N (-65 %), partial rub with
 # impacts in 80 of 202 revolutions.
+# The synchronous orbit filter of rig40_2233rpm_controlled.yaml (orbit_filter: synchronous, two
+# sections of 5.5 ms, r_limit 0.06 mm, r_release 0.01 mm) is not used here: without the exciter
+# the orbit is the 3x alone, its 1x component (the filter's 13 % leak of the 3x) stays below
+# 0.044 mm, and the cascade never switches on (0 activations; partial rub in 88 of 202
+# revolutions, peak 1.60 kN, mean 31.8 N against 152 N (-79 %), the ring held concentric by the
+# actuator loop throughout; likewise with tau 10 ms and r_limit 0.08 mm, also at dt 1e-5: 83
+# revolutions of partial rub, 1.77 kN, 31.5 N). With r_limit 0.03 mm, on that leak: 3 activations,
+# mean 187 N (+23 %).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 6.0

@@ -7,5 +7,6 @@ target_link_libraries(rubsim_controller_test_plants PUBLIC rubsim_controller rub
 rubsim_add_test(test_controller
                 SOURCES test_pid.cpp test_trajectory.cpp test_actuator_control.cpp
                         test_contact_force_estimate.cpp test_cascade.cpp
+                        test_synchronous_filter.cpp
                 LIBS rubsim_controller_test_plants rubsim_controller rubsim_h5)
 target_sources(test_controller PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)

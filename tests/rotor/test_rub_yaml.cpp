@@ -18,6 +18,7 @@
 #include "app/rotor_scenario.h"
 #include "controller/cascade.h"
 #include "app/scenario.h"
+#include "controller/cascade.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/simulate.h"
@@ -99,6 +100,47 @@ TEST_CASE("rub yaml: every example file is its C++ preset, step for step", "[rot
     CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
     if (kind != rotor::RubScenarioKind::kRig40SynchronousLoad2233rpm) CHECK(touched);
   }
+}
+
+TEST_CASE("rub yaml: the active bearing's synchronous orbit filter (C26) keys",
+          "[rotor][rub][yaml][controller]") {
+  const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
+  const std::string good = slurp(path);
+  ScenarioOverrides over;
+  over.t_end = 1e-3;
+  auto cascade = [](const Model& m) -> const control::CascadeController& {
+    REQUIRE(m.controllers.size() == 1);
+    const auto* c =
+        dynamic_cast<const control::CascadeController*>(m.controllers[0].controller.get());
+    REQUIRE(c != nullptr);
+    return *c;
+  };
+  {
+    const Model m = parse_scenario(good, path, over);
+    const control::CascadeOptions& o = cascade(m).options();
+    CHECK(o.orbit_filter == control::OrbitFilter::kSynchronous);
+    CHECK(o.synchronous_filter.tau == 0.0055);
+    CHECK(o.synchronous_filter.sections == 2);
+  }
+  // Off: the default, and the keys of its parameters refused without it.
+  const std::string off = replaced(good, "orbit_filter: synchronous", "orbit_filter: off");
+  CHECK_THROWS_WITH(parse_scenario(off, "bad.yaml", over),
+                    Contains("orbit_filter_tau") && Contains("orbit_filter: synchronous"));
+  const std::string plain =
+      replaced(replaced(off, "orbit_filter_tau: 0.0055", ""), "orbit_filter_sections: 2", "");
+  CHECK(cascade(parse_scenario(plain, "plain.yaml", over)).options().orbit_filter ==
+        control::OrbitFilter::kOff);
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "orbit_filter: synchronous", "orbit_filter: 1x"),
+                                   "bad.yaml", over),
+                    StartsWith("bad.yaml:") && Contains("orbit_filter") && Contains("synchronous"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(good, "orbit_filter_tau: 0.0055", "orbit_filter_tau: 0"), "bad.yaml",
+                     over),
+      Contains("orbit_filter_tau [s]") && Contains("> 0 s"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(good, "orbit_filter_sections: 2", "orbit_filter_sections: 5"),
+                     "bad.yaml", over),
+      Contains("orbit_filter_sections") && Contains("1 ... 4"));
 }
 
 TEST_CASE("rub yaml: a preset with overrides, and the analysis finds the rub contact",
@@ -280,6 +322,7 @@ rub_scenario:
     disturbance_feedforward: true
     current_compensation: false
     model_error: {mass: 0.2, gain: -0.1}
+    poles: {a: -200, b: 40}
 )";
   const Model m = parse_scenario(good, "bad.yaml");
   REQUIRE(m.controllers.size() == 1);
@@ -292,6 +335,7 @@ rub_scenario:
   CHECK(o.trajectory.target_rate_max == 100.0);
   CHECK(o.disturbance_feedforward);
   CHECK(!o.current_compensation);  // i = F / k_i,lin
+  for (const control::PolePair& p : o.poles) CHECK((p.a == -200.0 && p.b == 40.0));
   // model_error: the controller's M and k_i,lin against the plant's own linkage model
   const Model nominal = parse_scenario(
       replaced(replaced(good, "    model_error: {mass: 0.2, gain: -0.1}\n", ""),
@@ -306,6 +350,8 @@ rub_scenario:
 
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "mass: 0.2", "mass: -1.5"), "bad.yaml"),
                     Contains("model_error") && Contains("mass") && Contains("> -1"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "a: -200", "a: 200"), "bad.yaml"),
+                    Contains("poles") && Contains("a [1/s]") && Contains("must be < 0"));
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "mass: 0.2", "masses: 0.2"), "bad.yaml"),
                     Contains("unknown key 'masses'"));
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "target_rate_min: -10", "target_rate_min: 5"),
