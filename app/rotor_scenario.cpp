@@ -215,7 +215,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
            "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
            "disturbance_feedforward", "model_error", "t_free", "r_free", "t_release",
-           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles"},
+           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles", "v_target_max"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -269,6 +269,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
     m.fail("target_rate_max", "rad/s", "must be >= 0 rad/s, got " + num(t.target_rate_max));
   t.t_release = m.number("t_release", "s", t.t_release);
   t.v_return = m.number("v_return", "m/s", t.v_return);
+  t.v_target_max = m.number("v_target_max", "m/s", t.v_target_max);  // (C21b)
+  positive(m, "v_target_max", "m/s", t.v_target_max);
   t.t_free = m.number("t_free", "s", t.t_free);  // (C17a)
   t.r_free = m.number("r_free", "m", t.r_free);
   positive(m, "t_release", "s", t.t_release, true);

@@ -50,6 +50,7 @@ void validate(const TrajectoryParams& p, const std::string& owner) {
       !(p.r_free >= p.r_limit && p.r_free <= p.delta0 - p.contact_tolerance))
     fail("free-orbit release radius r_free must lie in [r_limit, delta0 - contact_tolerance] m",
          p.r_free);
+  if (!(p.v_target_max > 0.0)) fail("target speed limit v_target_max must be > 0 m/s", p.v_target_max);
 }
 
 namespace {
@@ -201,6 +202,20 @@ void trajectory_update(const TrajectoryParams& p, double T_c, double t,
   target.r = s.rho * e;
   target.v = rho_dot * e + s.rho * w * e_t;
   target.a = -s.rho * w * w * e + 2.0 * rho_dot * w * e_t;
+  // (C21b) the ring target moves at most v_target_max per second.
+  s.clamped_speed = false;
+  if (std::isfinite(p.v_target_max)) {
+    const Eigen::Vector2d step = target.r - s.target_prev;
+    const double max_step = p.v_target_max * T_c;
+    if (s.target_started && step.norm() > max_step) {
+      target.r = s.target_prev + step * (max_step / step.norm());
+      target.v = (target.r - s.target_prev) / T_c;
+      target.a.setZero();
+      s.clamped_speed = true;
+    }
+    s.target_prev = target.r;
+    s.target_started = true;
+  }
 }
 
 }  // namespace rubsim::control

@@ -88,6 +88,8 @@ struct TrajectoryParams {
   /// (C17a) free-orbit release: no contact and r < r_free for this long in phase 2 [s] (inf: off)
   double t_free = std::numeric_limits<double>::infinity();
   double r_free = 0.25e-3;  ///< (C17a) [m], in [r_limit, delta0 - contact_tolerance]
+  /// (C21b) largest speed of the ring target [m/s] (inf: no limit)
+  double v_target_max = std::numeric_limits<double>::infinity();
 };
 
 /// Throws std::invalid_argument naming `owner` and the parameter if it is not admissible.
@@ -123,6 +125,9 @@ struct TrajectoryState {
   double r_Nd = 0.0;              ///< desired r_N [m]
   double rho = 0.0;               ///< target ring radius (C20), <= rho_max [m]
   double rho_max = 0.0;           ///< upper bound of rho (C21), (C21a) [m]
+  Eigen::Vector2d target_prev = Eigen::Vector2d::Zero();  ///< (C21b) the last sample's target [m]
+  bool target_started = false;                            ///< (C21b) target_prev is set
+  bool clamped_speed = false;  ///< (C21b) the speed limit acted at this sample
   double below_since = std::numeric_limits<double>::quiet_NaN();  ///< r < r_release since [s]
   double free_since = std::numeric_limits<double>::quiet_NaN();   ///< (C17a) free orbit since [s]
   bool free_release = false;    ///< (C17a) latch: the last release was a free-orbit release

@@ -24,17 +24,22 @@
 # t_release 0.1 s (C17): one revolution, longer than the free orbit's period (~30 ms), so a free
 # orbit through the centre does not count as "load gone" (with the default 2 ms, 80 and 100 N
 # blows released and switched on again 5 and 97 times, and 80 N locked into rolling whirl).
+# v_target_max 0.02 m/s (C21b): the ring target slews instead of jumping across the bearing when
+# the free orbit passes near the centre (phi flips by pi); without it the ring's own swings caused
+# most impacts after the first (peak 294 N, 14 impacts).
 # Measured (rubsim run this file --twin the uncontrolled twin's result; dt 2e-5 / 1e-5 s; la_N
-# at the 5 kHz output rows): rub state "no contact" (16 of 20 revolutions, 4 partial rub), 1
-# activation (1.0042 s), 14 / 9 impacts, peak 294 / 407 N (one step's impulse / dt at an impact),
-# mean 0.09 / 0.10 N to 3.0 s (uncontrolled: 4.2 kN peak, 2.7 kN mean: -93 % and -100 %),
-# largest deflection 0.363 mm (1.21 delta0, at the first impact), last contact 2.17 s, phase 0
-# (ring concentric) from 2.61 s. Blows of 80, 100, 120 and 150 N at 2e-5 and 1e-5 s: no whirl,
-# 1 activation, controller off by 1.39-2.77 s, peaks 28-104 N; 165 N is the edge (rolling
-# whirl at 2e-5 s, none at 1e-5 s); the 500 N blow of earlier sessions locks into rolling
-# backward whirl (r_w -133) within 0.1 s; at 50 N (which alone never touches the ring) the catch
-# leaves a light partial rub that the ring's own push keeps up (docs/controller.md (C17a), measured
-# before the current map's compensation of session 5).
+# at the 5 kHz output rows): rub state "no contact" (17 of 20 revolutions, 3 partial rub), 1
+# activation (1.0042 s), 4 / 2 impacts, peak 83 N at the first impact (1.7 N after the first
+# revolution), mean 0.06 N to 3.0 s (uncontrolled: 4.2 kN peak, 2.7 kN mean: -98 % and -100 %),
+# largest deflection 0.358 mm (1.19 delta0, at the first impact; uncontrolled 0.52 mm: -31 %,
+# [T] -40 %), controller off and the ring concentric from 2.51 s. Blows of 80, 100 and 150 N
+# (dt 2e-5; 100 and 150 N also 1e-5): no whirl, 1 activation, off by 1.97-2.73 s, peaks
+# 30-159 N; from 165 N (the window's edge) rolling backward whirl (r_w -133); the 500 N blow of
+# earlier sessions locks into it within 0.1 s. At 50 N (which alone never touches the ring) the
+# catch leaves a light partial rub that the ring's own push keeps up (docs/controller.md (C17a),
+# measured before the current map's compensation of session 5). v_target_max is not used in the
+# synchronous-load examples: there it costs the full annular rub (500 rpm: partial rub, 90 N
+# peak in the last revolution).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 3.0               # 2 s after the blow: release and stand-by (the orbit rings down slowly)
@@ -59,3 +64,4 @@ rub_scenario:
     t_free: 0.05           # (C17a) free-orbit release [s]: longer than the free orbit's period
     r_free: 0.28e-3        # (C17a) [m]: the orbit clears the concentric ring by 20 um
     t_release: 0.1         # (C17) [s]: one revolution (see the header)
+    v_target_max: 0.02     # (C21b) [m/s]: the ring target slews, it does not jump across the bearing

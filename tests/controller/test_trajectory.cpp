@@ -342,3 +342,41 @@ TEST_CASE(
   trajectory_update(p, kTc, t, y, s2, target);
   CHECK(s2.phase == Phase::kApproach);
 }
+
+TEST_CASE("(C21b) the ring target moves at most v_target_max T_c per sample",
+          "[controller][trajectory]") {
+  // A rotor that passes through the centre (a straight line through the origin, as the free
+  // orbit after a blow): phi flips by pi and the unlimited target jumps across the bearing; with
+  // v_target_max it slews, and its velocity is that of the limited path.
+  TrajectoryParams p = params();
+  p.v_target_max = 0.02;
+  TrajectoryState s, s_free;
+  RingTarget target, free_target;
+  TrajectoryParams p_free = params();
+  double largest_step = 0.0, largest_free_step = 0.0;
+  Eigen::Vector2d previous = Eigen::Vector2d::Zero(), previous_free = Eigen::Vector2d::Zero();
+  int clamped = 0;
+  for (int k = 0; k < 500; ++k) {
+    const double t = k * kTc;
+    TrajectoryMeasurement y;
+    y.r_r = Eigen::Vector2d(0.25e-3 * std::sin(2.0 * M_PI * 24.0 * t), 1e-6);
+    trajectory_update(p, kTc, t, y, s, target);
+    trajectory_update(p_free, kTc, t, y, s_free, free_target);
+    if (k > 0) {
+      largest_step = std::max(largest_step, (target.r - previous).norm());
+      largest_free_step = std::max(largest_free_step, (free_target.r - previous_free).norm());
+      if (s.clamped_speed) {
+        ++clamped;
+        CHECK((target.v * kTc - (target.r - previous)).norm() < 1e-15);
+      }
+    }
+    previous = target.r;
+    previous_free = free_target.r;
+  }
+  CHECK(s.activations >= 1);
+  CHECK(largest_step <= 0.02 * kTc * (1.0 + 1e-12));
+  CHECK(clamped > 0);
+  CHECK(largest_free_step > 10.0 * 0.02 * kTc);  // unlimited, the target jumps
+  p.v_target_max = 0.0;
+  CHECK_THROWS_WITH(validate(p, "cascade"), Catch::Contains("v_target_max"));
+}
