@@ -1,9 +1,8 @@
 // The controlled rub scenarios (rotor/controlled_scenarios.h), short CI variants: the thesis'
 // load cases on the 12 mm rig with the ring on the active auxiliary bearing and the cascade at
 // 5 kHz, against their uncontrolled twins on the stiff mount (rotor/rub_scenarios.h)
-// [T 4.2.2], and the contact-force estimate [T 4.1] in the steady rub. (The hammer case [T 4.2.5]
-// does not yet avoid backward whirl under control: see rotor/README.md, "Controlled rub
-// scenarios".)
+// [T 4.2.2], the contact-force estimate [T 4.1] in the steady rub, the robustness to model errors
+// and the hammer blow [T 4.2.5] with the hammer example's trajectory options.
 //
 // Forces are compared as the rig measures them: the contact impulse over each 5 kHz sample
 // period divided by the period [T 3.4] (la = La / dt of a single step of an impact depends on
@@ -35,6 +34,8 @@ struct Outcome {
   double max_current = 0.0;     ///< [A]
   double final_ring = 0.0;      ///< |ring centre| at the end [m]
   int final_phase = -1;         ///< cascade phase at the end (0 inactive)
+  long activations = 0;         ///< cascade switch-ons
+  double t_off = NAN;           ///< the cascade's last return to phase 0 [s]
   /// Over the last kLate seconds, per 5 kHz window: the mean magnitude of the true contact force
   /// (normal and friction impulse over the window / window) and of the cascade's estimate (C24)
   /// at the window's end (which refers to the window before: compared one window late) [N].
@@ -95,6 +96,10 @@ Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_
     model.controllers[static_cast<size_t>(controller)].controller->output(
         *data.controllers[static_cast<size_t>(controller)].state, v);
     out.final_phase = static_cast<int>(v[0]);
+    const auto& st = static_cast<const control::CascadeState&>(
+        *data.controllers[static_cast<size_t>(controller)].state);
+    out.activations = st.trajectory.activations;
+    out.t_off = st.trajectory.t_off;
   }
   return out;
 }
@@ -180,4 +185,35 @@ TEST_CASE("controlled 12 mm rig, 500 rpm: the catch survives +-30 % error in the
     CHECK(k.mean_force < 0.1 * u.mean_force);
     CHECK(k.late_deflection < 1.1 * kGap);
   }
+}
+
+TEST_CASE("controlled 12 mm rig, 600 rpm, hammer: no backward whirl, force cut by 90 %, the ring "
+          "separates and the controller switches off", "[rotor][controlled][T 4.2.5]") {
+  // [T 4.2.5] with the hammer example's trajectory options (examples/rig12_600rpm_hammer_
+  // controlled.yaml): the target direction never turns backward (C20a), the free-orbit release
+  // (C17a), t_release one revolution, the target's speed limit (C21b). Blow at 0.1 s, 1.6 s after.
+  const RubScenarioOptions so = short_run(1.7);
+  const RubScenario free = make_rub_scenario(RubScenarioKind::kRig12HammerImpact600rpm, so);
+  const Outcome u = run(free, free.rig.model, -1, -1);
+  ControlledScenarioOptions o;
+  control::TrajectoryParams& t = o.cascade.trajectory;
+  t.target_rate_min = 0.0;
+  t.t_free = 0.05;
+  t.r_free = 0.28e-3;
+  t.t_release = 0.1;
+  t.v_target_max = 0.02;
+  const ControlledRubScenario c =
+      make_controlled_rub_scenario(RubScenarioKind::kRig12HammerImpact600rpm, so, o);
+  const Outcome k = run(c.scenario, c.scenario.rig.model, c.controller, c.bearing.ring_frame);
+  report("[T 4.2.5] 600 rpm hammer", u, k);
+  std::printf("[T 4.2.5] controlled: %ld activation(s), off at %.4f s\n", k.activations, k.t_off);
+  CHECK(u.summary.dominant == RubState::kBackwardWhirl);  // the twin, as [T 4.2.5]
+  CHECK(k.summary.dominant != RubState::kBackwardWhirl);
+  CHECK(k.peak_force < 0.1 * u.peak_force);    // [T]: -95 %
+  CHECK(k.mean_force < 0.01 * u.mean_force);
+  CHECK(k.activations == 1);
+  CHECK(k.t_off < so.t_end - 0.05);             // the ring separated, the controller is off ...
+  CHECK(k.final_phase == 0);
+  CHECK(k.final_ring < 1e-6);                   // ... and the ring concentric again
+  CHECK(k.max_current <= 5.0 + 1e-12);
 }
