@@ -215,7 +215,7 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
            "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
            "disturbance_feedforward", "model_error", "t_free", "r_free", "t_release",
-           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles", "v_target_max"},
+           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles", "v_target_max", "contact_poles"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
@@ -230,17 +230,26 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   t.A = m.number("A", "m/s", t.A);
   t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   o.current_compensation = m.boolean("current_compensation", o.current_compensation);
-  if (m.has("poles")) {  // (C10), (C11): the pole pair a +- j b of both actuators [T Table 2.4]
-    const MapReader pm = m.sub("poles", "rub_scenario.active_bearing.poles");
-    pm.allow({"a", "b"}, "the actuator loop's poles");
-    for (control::PolePair& pp : o.cascade.poles) {
+  // (C10), (C11): the pole pair of both actuators [T Table 2.4]; (C9a) the contact loop's.
+  auto read_poles = [&](const char* key, std::array<control::PolePair, 2>& poles) {
+    const MapReader pm = m.sub(key, std::string("rub_scenario.active_bearing.") + key);
+    pm.allow({"a", "b", "real"}, "the actuator loop's poles");
+    for (control::PolePair& pp : poles) {
       pp.a = pm.number("a", "1/s", pp.a);
       pp.b = pm.number("b", "1/s", pp.b);
+      pp.real = pm.boolean("real", pp.real);
     }
-    if (!(o.cascade.poles[0].a < 0.0))
-      pm.fail("a", "1/s", "must be < 0 1/s (a stable loop), got " + num(o.cascade.poles[0].a));
-    if (!(o.cascade.poles[0].b >= 0.0))
-      pm.fail("b", "1/s", "must be >= 0 1/s, got " + num(o.cascade.poles[0].b));
+    if (!(poles[0].a < 0.0))
+      pm.fail("a", "1/s", "must be < 0 1/s (a stable loop), got " + num(poles[0].a));
+    if (!(poles[0].b >= 0.0)) pm.fail("b", "1/s", "must be >= 0 1/s, got " + num(poles[0].b));
+    if (poles[0].real && !(poles[0].a + poles[0].b < 0.0))
+      pm.fail("b", "1/s", "a real pair a +- b needs a + b < 0, got a + b = " +
+                              num(poles[0].a + poles[0].b));
+  };
+  if (m.has("poles")) read_poles("poles", o.cascade.poles);
+  if (m.has("contact_poles")) {
+    o.cascade.contact_gains = true;
+    read_poles("contact_poles", o.cascade.contact_poles);
   }
   if (m.has("model_error")) {  // the controller's model detuned (perturb_bearing_model)
     const MapReader e = m.sub("model_error", "rub_scenario.active_bearing.model_error");

@@ -11,15 +11,19 @@ PdGains pd_gains(const PolePair& p, double T_c, GainDesign design) {
   if (!(p.a < 0.0) || !(p.b >= 0.0))
     throw std::invalid_argument("pole pair a +- j b: needs a < 0 and b >= 0 [1/s], got a = " +
                                 std::to_string(p.a) + ", b = " + std::to_string(p.b));
+  if (p.real && !(p.a + p.b < 0.0))
+    throw std::invalid_argument("real pole pair a +- b: needs a + b < 0 [1/s] (both stable), got a = " +
+                                std::to_string(p.a) + ", b = " + std::to_string(p.b));
   if (!(T_c > 0.0))
     throw std::invalid_argument("pole design: T_c must be > 0 s, got " + std::to_string(T_c));
   PdGains g;
   if (design == GainDesign::kContinuous) {
-    g.k0 = p.a * p.a + p.b * p.b;  // (C10)
+    g.k0 = p.a * p.a + (p.real ? -1.0 : 1.0) * p.b * p.b;  // (C10), (C10a)
     g.k1 = -2.0 * p.a;
     return g;
   }
-  const double p1 = 2.0 * std::exp(p.a * T_c) * std::cos(p.b * T_c);  // (C11)
+  const double p1 = 2.0 * std::exp(p.a * T_c) *
+                    (p.real ? std::cosh(p.b * T_c) : std::cos(p.b * T_c));  // (C11), (C10a)
   const double p0 = std::exp(2.0 * p.a * T_c);
   const double z3 = (3.0 - p1 - p0) / (1.0 + p1 + p0);
   g.k1 = 2.0 * p0 * z3 / T_c;

@@ -7,6 +7,7 @@
 //   (C9)  v = f q''_d - k1 (q' - q'_d) - k0 (q - q_d)   per actuator [T 2.93-2.95]; f = 1 with the
 //         acceleration feedforward (default), f = 0 as written in [T 2.94]
 //   (C10) continuous design [T 2.98]: k0 = a^2 + b^2, k1 = -2 a   for the poles s = a +- j b
+//   (C10a) a real pair a +- b: k0 = a^2 - b^2 (continuous), cos(b T_c) -> cosh(b T_c) in (C11)
 //   (C11) sampled design (default): k0, k1 such that the sampled loop, a double integrator under
 //         a zero-order hold with v from the backward-difference velocity (C12), has the
 //         characteristic polynomial (z^2 - p1 z + p0)(z - z3):
@@ -26,10 +27,12 @@
 
 namespace rubsim::control {
 
-/// Closed-loop pole pair s = a +- j b [1/s] of one actuator [T Table 2.4].
+/// Closed-loop pole pair of one actuator [1/s]: s = a +- j b [T Table 2.4], or, with `real`, the
+/// two real poles a + b and a - b ((C10a): an overdamped loop, e.g. the compliant contact loop).
 struct PolePair {
   double a = -270.0;  ///< real part [1/s], < 0
-  double b = 50.0;    ///< imaginary part [1/s], >= 0
+  double b = 50.0;    ///< imaginary part (real: half the poles' distance) [1/s], >= 0
+  bool real = false;  ///< the pair is a + b, a - b (needs a + b < 0)
 };
 
 enum class GainDesign {
@@ -43,8 +46,8 @@ struct PdGains {
   double k1 = 0.0;  ///< [1/s]
 };
 
-/// (C10) or (C11) for the pole pair and period T_c [s]. Throws std::invalid_argument if a >= 0,
-/// b < 0 or T_c <= 0.
+/// (C10) or (C11) for the pole pair and period T_c [s] ((C10a) for a real pair). Throws
+/// std::invalid_argument if a >= 0, b < 0, a + b >= 0 for a real pair, or T_c <= 0.
 PdGains pd_gains(const PolePair& poles, double T_c, GainDesign design);
 
 /// (C8), (C9): actuator forces [N] from the measured q [m], q' [m/s] and the target q_d, q'_d,

@@ -50,20 +50,28 @@ CascadeController::CascadeController(CascadeOptions options) : o_(std::move(opti
   for (size_t j = 0; j < 2; ++j) {
     o_.pid[j].T_c = o_.T_c;
     rubsim::validate(o_.pid[j], (who + " PID " + (j == 0 ? "60" : "61")).c_str());
+    const std::string actuator = std::string("actuator ") + (j == 0 ? "60" : "61");
     try {
       gains_[j] = pd_gains(o_.poles[j], o_.T_c, o_.gain_design);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(who + ": actuator " + (j == 0 ? "60" : "61") + ": " + e.what());
+      throw std::invalid_argument(who + ": " + actuator + ": " + e.what());
+    }
+    try {  // (C9a)
+      contact_gains_[j] =
+          o_.contact_gains ? pd_gains(o_.contact_poles[j], o_.T_c, o_.gain_design) : gains_[j];
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(who + ": " + actuator + ": contact_poles: " + e.what());
     }
   }
   J_inv_ = o_.model.J.inverse();
   // (C21a) static compliance of the closed actuator loop seen at the ring: a ring force F loads
   // the actuator coordinates with J^T F, which the loop balances with the stiffness K_q
-  // (feedback linearisation cancels the model and leaves M diag(k0); the PID adds diag(K_P) to
-  // the membranes C; its integral part is held in contact), so the ring yields J K_q^-1 J^T F.
+  // (feedback linearisation cancels the model and leaves M diag(k0), k0 of the contact loop
+  // (C9a) where (C21a) acts; the PID adds diag(K_P) to the membranes C; its integral part is held
+  // in contact), so the ring yields J K_q^-1 J^T F.
   Eigen::Matrix2d K_q = o_.model.C;
   if (o_.law == ActuatorLaw::kFeedbackLinearisation)
-    K_q = o_.model.M * Eigen::Vector2d(gains_[0].k0, gains_[1].k0).asDiagonal();
+    K_q = o_.model.M * Eigen::Vector2d(contact_gains_[0].k0, contact_gains_[1].k0).asDiagonal();
   else
     for (int j = 0; j < 2; ++j) K_q(j, j) += o_.pid[static_cast<size_t>(j)].K_P;
   // A loop without static stiffness (a PID with K_P = 0 on a model without membranes) has no
@@ -146,7 +154,9 @@ void CascadeController::sample(double t, const double* y, int ny, double* u, int
 
   // 4. Actuator forces.
   if (o_.law == ActuatorLaw::kFeedbackLinearisation) {
-    s.F = feedback_linearisation(m, gains_, q, s.qd, s.q_d, s.qd_d, s.qdd_d,
+    const bool in_contact = !o_.prescribed_target && s.trajectory.phase == Phase::kContact;
+    s.F = feedback_linearisation(m, in_contact ? contact_gains_ : gains_, q, s.qd, s.q_d, s.qd_d,
+                                 s.qdd_d,
                                  o_.acceleration_feedforward);
     if (o_.disturbance_feedforward && s.estimator.valid)
       s.F.noalias() -= m.J.transpose() * s.estimator.F_c;  // (C8a)

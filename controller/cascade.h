@@ -13,7 +13,7 @@
 //   3. (C23) actuator target q_d = r^-1(r_a,d), q'_d = J^-1 r'_a,d, q''_d = J^-1 r''_a,d,
 //      each |q_d| clamped to the stroke (reported)
 //   4. actuator forces: feedback linearisation (C8)-(C11) [T 2.92-2.98] (optionally minus the
-//      last contact-force estimate, (C8a)) or the PID (C13) [T 2.82, Table 2.3] with the
+//      last contact-force estimate, (C8a); optionally with other poles in contact, (C9a)) or the PID (C13) [T 2.82, Table 2.3] with the
 //      integral part held in contact
 //   5. currents (C14) [T 3.3]: i = F / k_i,lin + i_c(F, x), clamped to i_max (reported)
 //   6. contact-force estimate (C24), (C25) [T 4.1] from the load washers and q
@@ -90,6 +90,10 @@ struct CascadeOptions {
   BearingModel model;            ///< the controller's plant model (BM1), (BM2)
   ActuatorLaw law = ActuatorLaw::kFeedbackLinearisation;
   std::array<PolePair, 2> poles{};  ///< per actuator, default -270 +- 50j [T Table 2.4]
+  /// (C9a) feedback linearisation's poles while the phase is "contact" (a compliant contact loop;
+  /// (C21a) then uses its stiffness); off (default): `poles` in every phase
+  bool contact_gains = false;
+  std::array<PolePair, 2> contact_poles{};
   GainDesign gain_design = GainDesign::kSampled;
   bool acceleration_feedforward = true;                 ///< f = 1 in (C9)
   /// (C8a) feedback linearisation also cancels the contact-force estimate (C24) of the last
@@ -161,6 +165,7 @@ class CascadeController : public Controller {
  private:
   CascadeOptions o_;
   std::array<PdGains, 2> gains_{};
+  std::array<PdGains, 2> contact_gains_{};  ///< (C9a), when options().contact_gains
   Eigen::Matrix2d J_inv_ = Eigen::Matrix2d::Identity();
   Eigen::Matrix2d yield_compliance_ = Eigen::Matrix2d::Zero();  ///< (C21a) J K_q^-1 J^T [m/N]
 };

@@ -15,18 +15,16 @@
 # before the load, so r_limit is set to 0.06 mm, below the 1x response (0.15 mm is never reached:
 # no activation; 0.1 mm switches on at 1.032 s, 17 ms later, with the same steady rub and a 3.8 kN
 # catch), and the ring wall may push the 1x down to r_release = 0.01 mm. Measured (dt 2e-5,
-# --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)):
-# 1 activation at 1.015 s, partial rub in all 21 revolutions from the first contact (the last:
-# contact 47 %, 5 impacts, 742 N peak, 74 N mean), 5.2 kN at the catch, mean 71 N against 126 N
-# (-44 %), deflection 0.215 mm at most after 1.1 s, 0.155 mm mean over the last 0.3 s ([T]:
-# synchronous full annular rub at 20-120 N, below 0.16 mm). NOT reproduced: the rotor keeps a 3x
-# of about 0.14 mm in contact, which the ring (a stiff position loop) does not follow. Without
-# the compensation (`current_compensation: false`: the actuators' negative stiffness left in the
-# loop, which the model lacks) the same file holds synchronous full annular rub in 18 of 21
-# revolutions (permanent contact from 1.084 s, 6-262 N over the last 0.3 s, 111 N mean in the
-# last revolution, -15 %), but only for tau 5.0-6.0 ms (4.8 ms: 8 revolutions, 4.5 and 7 ms: 3,
-# 10 ms: none; session 5 helper's scan); no pole pair of the compensated loop (a = -40 ... -350
-# 1/s) gives it. Open (issue 5).
+# --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)); in
+# contact the actuator loop is the compliant one of (C9a) (contact_poles: real poles -10 and
+# -600 1/s, a soft, damped ring): 1 activation at 1.015 s, synchronous full annular rub in 18 of
+# 21 revolutions, permanent contact over the last 0.3 s at 27-302 N (mean 145 N; the last
+# revolution 302 N peak against the twin's 463 N), the catch 714 N, the mean after 1 s 134 N
+# against 126 N (+6 %: the rotor's 3x resonance presses the ring; [T] 20-120 N, -80 %), the
+# deflection 0.147 mm mean over the last 0.3 s, 0.217 mm at most after the catch ([T]: below
+# 0.16 mm). The same at dt 1e-5. With the stiff loop of [T Table 2.4] in contact as well the
+# rub stays partial (contact 47 % of the last revolution, -44 % mean); docs/controller.md
+# (C9a), (C26) has the scans (filter tau, poles).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6
@@ -50,6 +48,7 @@ rub_scenario:
     orbit_filter: synchronous   # (C26): activation and target on the 1x component of the orbit
     orbit_filter_tau: 0.0055    # [s] per section (5-6 ms work, see the header)
     orbit_filter_sections: 2
+    contact_poles: {a: -305, b: 295, real: true}  # (C9a) in contact: real poles -10, -600 1/s (a soft, damped ring)
     r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
     r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
     f_perm: 20             # target contact force [T 2.103] [N]

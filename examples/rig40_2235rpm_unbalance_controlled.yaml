@@ -10,13 +10,12 @@
 # 8.69 kN, mean 95.3 N against 142 N uncontrolled (-33 %), deflection up to 0.32 mm. Here, as in
 # rig40_2233rpm_controlled.yaml (see there, also for how narrow the tuning is), the cascade
 # follows the synchronous component of the orbit (C26) (orbit_filter, two sections of 5.5 ms,
-# r_limit 0.06 mm on |r_1x|, r_release 0.01 mm). Measured (dt 2e-5, --twin of the uncontrolled
-# file; the current map with the [T 2.79] compensation): 1 activation at 1.014 s, partial rub in
-# all 21 revolutions (the last: contact 46 %, 5 impacts, 499 N peak, 66 N mean), 8.6 kN at the
-# catch, mean 74 N against 133 N (-45 %; [T] -87 %), deflection 0.211 mm at most after 1.1 s,
-# 0.153 mm mean over the last 0.3 s. Without the compensation: synchronous full annular rub in
-# 19 of 21 revolutions, 105 N mean (-21 %), in the same narrow band of tau as
-# rig40_2233rpm_controlled.yaml. Open (issue 5).
+# r_limit 0.06 mm on |r_1x|, r_release 0.01 mm) with the compliant contact loop (C9a). Measured
+# (dt 2e-5, --twin of the uncontrolled file; the current map with the [T 2.79] compensation): 1
+# activation at 1.014 s, synchronous full annular rub in 18 of 21 revolutions, permanent contact
+# over the last 0.3 s at 28-299 N (mean 145 N), an 8.6 kN catch and a 7.8 kN impact in the
+# revolution after it, the mean force +5.5 % against the twin ([T] -87 %), deflection 0.147 mm
+# mean over the last 0.3 s, 0.215 mm at most after 1.1 s. The regime is [T]'s, the force is not.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (22 revolutions) after the unbalance
@@ -32,6 +31,7 @@ rub_scenario:
     orbit_filter: synchronous   # (C26): activation and target on the 1x component of the orbit
     orbit_filter_tau: 0.0055    # [s] per section (5-6 ms work, see rig40_2233rpm_controlled.yaml)
     orbit_filter_sections: 2
+    contact_poles: {a: -305, b: 295, real: true}  # (C9a) in contact: real poles -10, -600 1/s (a soft, damped ring)
     r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
     r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
     f_perm: 20             # target contact force [T 2.103] [N]

@@ -107,6 +107,29 @@ TEST_CASE("the sampled FL loop has the poles exp(s T_c) of -270 +- 50j", "[contr
   }
 }
 
+TEST_CASE("(C10a) a real pole pair: the sampled loop has the poles exp(s1 T_c), exp(s2 T_c)",
+          "[controller][poles]") {
+  // The compliant contact loop (C9a) of the 40 mm examples: s1 = -10, s2 = -600 1/s.
+  const double T_c = 2e-4;
+  PolePair p;
+  p.a = -305.0;
+  p.b = 295.0;
+  p.real = true;
+  const PdGains g = pd_gains(p, T_c, GainDesign::kSampled);
+  BearingModel free = test::asymmetric_bearing_model();
+  free.D.setZero();
+  free.C.setZero();
+  const Eigen::VectorXcd eig =
+      Eigen::EigenSolver<Matrix6d>(sampled_loop(free, {{g, g}}, T_c)).eigenvalues();
+  CHECK(nearest(eig, std::complex<double>(-10.0, 0.0), T_c) < 1e-6);
+  CHECK(nearest(eig, std::complex<double>(-600.0, 0.0), T_c) < 1e-6);
+  const PdGains c = pd_gains(p, T_c, GainDesign::kContinuous);
+  CHECK(c.k0 == Approx(10.0 * 600.0));  // s1 s2
+  CHECK(c.k1 == Approx(610.0));         // -(s1 + s2)
+  p.b = 310.0;                          // a + b > 0: one pole unstable
+  CHECK_THROWS_WITH(pd_gains(p, T_c, GainDesign::kSampled), Catch::Contains("a + b < 0"));
+}
+
 TEST_CASE("the engine's sampled FL loop follows the discrete recursion Phi^k z0",
           "[controller][poles]") {
   const BearingModel m = test::asymmetric_bearing_model();

@@ -323,6 +323,7 @@ rub_scenario:
     current_compensation: false
     model_error: {mass: 0.2, gain: -0.1}
     poles: {a: -200, b: 40}
+    contact_poles: {a: -305, b: 295, real: true}
 )";
   const Model m = parse_scenario(good, "bad.yaml");
   REQUIRE(m.controllers.size() == 1);
@@ -335,7 +336,12 @@ rub_scenario:
   CHECK(o.trajectory.target_rate_max == 100.0);
   CHECK(o.disturbance_feedforward);
   CHECK(!o.current_compensation);  // i = F / k_i,lin
-  for (const control::PolePair& p : o.poles) CHECK((p.a == -200.0 && p.b == 40.0));
+  for (const control::PolePair& p : o.poles) CHECK((p.a == -200.0 && p.b == 40.0 && !p.real));
+  CHECK(o.contact_gains);
+  for (const control::PolePair& p : o.contact_poles)
+    CHECK((p.a == -305.0 && p.b == 295.0 && p.real));
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "b: 295", "b: 400"), "bad.yaml"),
+                    Contains("contact_poles") && Contains("a + b < 0"));
   // model_error: the controller's M and k_i,lin against the plant's own linkage model
   const Model nominal = parse_scenario(
       replaced(replaced(good, "    model_error: {mass: 0.2, gain: -0.1}\n", ""),
@@ -360,4 +366,37 @@ rub_scenario:
   CHECK_THROWS_WITH(
       parse_scenario(replaced(good, "law: feedback-linearisation", "law: pid"), "bad.yaml"),
       Contains("disturbance_feedforward") && Contains("feedback linearisation"));
+}
+
+TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
+          "[rotor][rub][yaml][controlled]") {
+  // examples/rig40_2233rpm_controlled.yaml as it is (1.6 s): the cascade on the orbit's 1x
+  // component (C26) with the compliant contact loop (C9a). [T 4.1.1]: synchronous full annular
+  // rub, deflection below 0.16 mm.
+  const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
+  const Model model = parse_scenario(slurp(path), path);
+  RunRubAnalysis rub(model);
+  REQUIRE(rub.active());
+  Data data = make_data(model);
+  RunOptions run;
+  run.observer = rub.observer();
+  simulate(model, data, run);
+  rub.finish("");
+  const rotor::RubClassification& c = rub.classification();
+  REQUIRE(c.revolutions.size() >= 20);
+  int full = 0;
+  for (const rotor::RevolutionStats& r : c.revolutions)
+    if (r.state == rotor::RubState::kFullAnnularRub) ++full;
+  INFO("revolutions " << c.revolutions.size() << ", full annular rub " << full);
+  CHECK(full >= 15);
+  const rotor::RevolutionStats& last = c.revolutions.back();
+  CHECK(last.state == rotor::RubState::kFullAnnularRub);
+  CHECK(last.contact_fraction == 1.0);
+  CHECK(last.whirl_ratio == Approx(1.0).margin(0.05));
+  CHECK(last.peak_force < 400.0);  // 302 N (the uncontrolled twin's last revolution: 463 N)
+  const auto& cascade =
+      dynamic_cast<const control::CascadeController&>(*model.controllers[0].controller);
+  const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
+  CHECK(cascade.options().contact_gains);
+  CHECK(st.trajectory.activations == 1);
 }
