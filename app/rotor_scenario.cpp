@@ -206,30 +206,20 @@ void positive(const MapReader& m, const std::string& key, const std::string& uni
 
 }  // namespace
 
-bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& o) {
-  const MapReader rs = top.sub("rub_scenario", "rub_scenario");
-  if (!rs.has("active_bearing")) return false;
-  const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
-  m.allow({"control", "law", "T_c", "r_limit", "r_release", "f_perm", "k_perm", "A",
-           "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed",
-           "d_membrane", "d_A", "d_C", "yield_compensation", "stroke_stops", "target_rate_min",
-           "target_rate_max", "orbit_rate_from_shaft_speed", "current_compensation",
-           "disturbance_feedforward", "model_error", "t_free", "r_free", "t_release",
-           "v_return", "orbit_filter", "orbit_filter_tau", "orbit_filter_sections", "poles", "v_target_max", "contact_poles"},
-          "the active bearing");
-  o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
+namespace {
+
+// The keys of rub_scenario.active_bearing, by what they set (docs/scenario-format.md).
+
+/// The actuator loop: law, period, poles, the current map, (C8a) and the model error.
+void read_actuator_loop(const MapReader& m, rotor::ControlledScenarioOptions& o) {
   o.cascade.law = m.choice("law", {"feedback-linearisation", "pid"}, "feedback-linearisation") == "pid"
                       ? control::ActuatorLaw::kPid
                       : control::ActuatorLaw::kFeedbackLinearisation;
-  control::TrajectoryParams& t = o.cascade.trajectory;
   o.cascade.T_c = m.number("T_c", "s", o.cascade.T_c);
-  t.r_limit = m.number("r_limit", "m", t.r_limit);
-  t.r_release = m.number("r_release", "m", t.r_release);
-  t.f_perm = m.number("f_perm", "N", t.f_perm);
-  t.k_perm = m.number("k_perm", "N/m", t.k_perm);
-  t.A = m.number("A", "m/s", t.A);
-  t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
+  positive(m, "T_c", "s", o.cascade.T_c);
   o.current_compensation = m.boolean("current_compensation", o.current_compensation);
+  o.cascade.disturbance_feedforward =
+      m.boolean("disturbance_feedforward", o.cascade.disturbance_feedforward);
   // (C10), (C11): the pole pair of both actuators [T Table 2.4]; (C9a) the contact loop's.
   auto read_poles = [&](const char* key, std::array<control::PolePair, 2>& poles) {
     const MapReader pm = m.sub(key, std::string("rub_scenario.active_bearing.") + key);
@@ -266,8 +256,20 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
       if (!(v > -1.0) || !std::isfinite(v))
         e.fail(key, "-", std::string("must be a finite relative error > -1, got ") + num(v));
   }
-  o.cascade.disturbance_feedforward =
-      m.boolean("disturbance_feedforward", o.cascade.disturbance_feedforward);
+}
+
+/// Activation and target trajectory (C15)-(C22), (C17a), (C20a), (C21a), (C21b), and the orbit
+/// filter (C26).
+void read_trajectory(const MapReader& m, control::CascadeOptions& c) {
+  control::TrajectoryParams& t = c.trajectory;
+  t.r_limit = m.number("r_limit", "m", t.r_limit);
+  t.r_release = m.number("r_release", "m", t.r_release);
+  t.f_perm = m.number("f_perm", "N", t.f_perm);
+  t.k_perm = m.number("k_perm", "N/m", t.k_perm);
+  t.A = m.number("A", "m/s", t.A);
+  positive(m, "k_perm", "N/m", t.k_perm);
+  positive(m, "f_perm", "N", t.f_perm, true);
+  t.yield_compensation = m.boolean("yield_compensation", t.yield_compensation);
   t.orbit_rate_from_shaft_speed =
       m.boolean("orbit_rate_from_shaft_speed", t.orbit_rate_from_shaft_speed);
   t.target_rate_min = m.number("target_rate_min", "rad/s", t.target_rate_min);
@@ -287,10 +289,10 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   positive(m, "t_free", "s", t.t_free, true);
   positive(m, "r_free", "m", t.r_free);
   // (C26) the synchronous orbit filter (docs/controller.md).
-  o.cascade.orbit_filter = m.choice("orbit_filter", {"off", "synchronous"}, "off") == "synchronous"
-                               ? control::OrbitFilter::kSynchronous
-                               : control::OrbitFilter::kOff;
-  control::SynchronousFilterParams& sf = o.cascade.synchronous_filter;
+  c.orbit_filter = m.choice("orbit_filter", {"off", "synchronous"}, "off") == "synchronous"
+                       ? control::OrbitFilter::kSynchronous
+                       : control::OrbitFilter::kOff;
+  control::SynchronousFilterParams& sf = c.synchronous_filter;
   sf.tau = m.number("orbit_filter_tau", "s", sf.tau);
   positive(m, "orbit_filter_tau", "s", sf.tau);
   sf.sections = m.integer("orbit_filter_sections", sf.sections);
@@ -298,13 +300,13 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
     m.fail("orbit_filter_sections", "",
            "must lie in 1 ... " + std::to_string(control::SynchronousFilterParams::kMaxSections) +
                ", got " + std::to_string(sf.sections));
-  if (o.cascade.orbit_filter == control::OrbitFilter::kOff &&
+  if (c.orbit_filter == control::OrbitFilter::kOff &&
       (m.has("orbit_filter_tau") || m.has("orbit_filter_sections")))
     m.fail_here("orbit_filter_tau and orbit_filter_sections need 'orbit_filter: synchronous'");
-  positive(m, "T_c", "s", o.cascade.T_c);
-  positive(m, "k_perm", "N/m", t.k_perm);
-  positive(m, "f_perm", "N", t.f_perm, true);
-  ActiveBearingParameters& lp = o.bearing;  // linkage damping (docs/active-bearing.md)
+}
+
+/// The linkage's damping and stops (docs/active-bearing.md).
+void read_linkage(const MapReader& m, ActiveBearingParameters& lp) {
   lp.d_membrane = m.number("d_membrane", "N s/m", lp.d_membrane);
   lp.d_A = m.number("d_A", "N m s", lp.d_A);
   lp.d_C = m.number("d_C", "N m s", lp.d_C);
@@ -312,7 +314,10 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   positive(m, "d_membrane", "N s/m", lp.d_membrane, true);
   positive(m, "d_A", "N m s", lp.d_A, true);
   positive(m, "d_C", "N m s", lp.d_C, true);
-  rotor::SensorOptions& so = o.sensors;
+}
+
+/// Noise, resolution and latency of the sensors.
+void read_sensors(const MapReader& m, rotor::SensorOptions& so) {
   so.displacement_noise = m.number("displacement_noise", "m", so.displacement_noise);
   so.displacement_quantum = m.number("displacement_quantum", "m", so.displacement_quantum);
   so.force_noise = m.number("force_noise", "N", so.force_noise);
@@ -324,6 +329,28 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
   const int seed = m.integer("seed", 1);
   if (seed < 0) m.fail("seed", "", "must be >= 0, got " + std::to_string(seed));
   so.seed = static_cast<std::uint64_t>(seed);
+}
+
+}  // namespace
+
+bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& o) {
+  const MapReader rs = top.sub("rub_scenario", "rub_scenario");
+  if (!rs.has("active_bearing")) return false;
+  const MapReader m = rs.sub("active_bearing", "rub_scenario.active_bearing");
+  m.allow({"control", "law", "T_c", "poles", "contact_poles", "current_compensation",
+           "disturbance_feedforward", "model_error",                      // actuator loop
+           "r_limit", "r_release", "t_release", "f_perm", "k_perm", "A", "v_return",
+           "yield_compensation", "orbit_rate_from_shaft_speed", "target_rate_min",
+           "target_rate_max", "t_free", "r_free", "v_target_max", "orbit_filter",
+           "orbit_filter_tau", "orbit_filter_sections",                   // trajectory
+           "d_membrane", "d_A", "d_C", "stroke_stops",                    // linkage
+           "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed"},
+          "the active bearing");
+  o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";
+  read_actuator_loop(m, o);
+  read_trajectory(m, o.cascade);
+  read_linkage(m, o.bearing);
+  read_sensors(m, o.sensors);
   return true;
 }
 
