@@ -67,6 +67,11 @@ int severity(RubState state) {
   return 0;
 }
 
+WhirlDirection whirl_direction(double whirl_ratio, const RubStateOptions& o) {
+  if (std::abs(whirl_ratio) < o.stationary_ratio) return WhirlDirection::kNone;
+  return whirl_ratio > 0.0 ? WhirlDirection::kForward : WhirlDirection::kBackward;
+}
+
 RubState classify_revolution(double contact_fraction, int impacts, double whirl_ratio,
                              const RubStateOptions& o) {
   if (contact_fraction <= o.no_contact_fraction && impacts == 0)
@@ -164,9 +169,7 @@ void RubClassifier::push(double t, double x, double y, double spin, bool contact
       r.whirl_angle = psi - psi_a_;
       r.spin_angle = gamma - gamma_a_;
       r.whirl_ratio = r.whirl_angle / r.spin_angle;
-      r.whirl = std::abs(r.whirl_ratio) < o_.stationary_ratio ? WhirlDirection::kNone
-                : r.whirl_ratio > 0.0                         ? WhirlDirection::kForward
-                                                              : WhirlDirection::kBackward;
+      r.whirl = whirl_direction(r.whirl_ratio, o_);
       // (RS5)-(RS9)
       r.state = classify_revolution(r.contact_fraction, r.impacts, r.whirl_ratio, o_);
       revolutions_.push_back(r);

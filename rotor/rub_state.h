@@ -146,6 +146,10 @@ std::vector<double> phase_angle(const std::vector<double>& x, const std::vector<
 std::vector<double> unwrapped_phase_angle(const std::vector<double>& x,
                                           const std::vector<double>& y);
 
+/// The whirl direction of a revolution from its whirl-to-spin ratio: none below
+/// options.stationary_ratio in magnitude, else its sign.
+WhirlDirection whirl_direction(double whirl_ratio, const RubStateOptions& options = {});
+
 /// (RS5)-(RS9) the state of one revolution from its figures.
 RubState classify_revolution(double contact_fraction, int impacts, double whirl_ratio,
                              const RubStateOptions& options = {});

@@ -60,7 +60,9 @@ Outcome run(const RubScenario& sc, const Model& model, int controller, int ring_
     for (int c : recipe.contacts) {
       const Eigen::Index row = m.contact_row[static_cast<size_t>(c)];
       impulse += d.La(row);
-      impulse_vector += Eigen::Vector2d(d.La(row), d.La(row + 1));  // normal, friction
+      // normal and friction (planar friction: one tangent row; a bare normal row has none)
+      const double friction = m.contact_rows[static_cast<size_t>(c)] > 1 ? d.La(row + 1) : 0.0;
+      impulse_vector += Eigen::Vector2d(d.La(row), friction);
     }
     if (step % every == 0) {
       out.peak_force = std::max(out.peak_force, impulse / kWindow);

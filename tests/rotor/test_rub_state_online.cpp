@@ -70,9 +70,7 @@ std::vector<RevolutionStats> reference_revolutions(const RubHistory& h, const Ru
     r.whirl_angle = psi[b] - psi[a];
     r.spin_angle = gamma[b] - gamma[a];
     r.whirl_ratio = r.whirl_angle / r.spin_angle;
-    r.whirl = std::abs(r.whirl_ratio) < o.stationary_ratio ? WhirlDirection::kNone
-              : r.whirl_ratio > 0.0                        ? WhirlDirection::kForward
-                                                           : WhirlDirection::kBackward;
+    r.whirl = whirl_direction(r.whirl_ratio, o);
     r.state = classify_revolution(r.contact_fraction, r.impacts, r.whirl_ratio, o);
     out.push_back(r);
     a = b;
