@@ -17,6 +17,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "app/scenario_yaml.h"
@@ -305,8 +306,17 @@ void read_trajectory(const MapReader& m, control::CascadeOptions& c) {
     m.fail_here("orbit_filter_tau and orbit_filter_sections need 'orbit_filter: synchronous'");
 }
 
-/// The linkage's damping and stops (docs/active-bearing.md).
+/// The linkage's masses, damping and stops (docs/active-bearing.md).
 void read_linkage(const MapReader& m, ActiveBearingParameters& lp) {
+  for (auto [key, unit, value] : {std::tuple{"m_ActB", "kg", &lp.m_ActB},
+                                  std::tuple{"I_ActB", "kg m^2", &lp.I_ActB},
+                                  std::tuple{"m_ActT", "kg", &lp.m_ActT},
+                                  std::tuple{"I_ActT", "kg m^2", &lp.I_ActT},
+                                  std::tuple{"m_AuxB", "kg", &lp.m_AuxB},
+                                  std::tuple{"I_AuxB", "kg m^2", &lp.I_AuxB}}) {
+    *value = m.number(key, unit, *value);
+    positive(m, key, unit, *value);
+  }
   lp.d_membrane = m.number("d_membrane", "N s/m", lp.d_membrane);
   lp.d_A = m.number("d_A", "N m s", lp.d_A);
   lp.d_C = m.number("d_C", "N m s", lp.d_C);
@@ -343,7 +353,8 @@ bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenario
            "yield_compensation", "orbit_rate_from_shaft_speed", "target_rate_min",
            "target_rate_max", "t_free", "r_free", "v_target_max", "orbit_filter",
            "orbit_filter_tau", "orbit_filter_sections",                   // trajectory
-           "d_membrane", "d_A", "d_C", "stroke_stops",                    // linkage
+           "d_membrane", "d_A", "d_C", "stroke_stops", "m_ActB", "I_ActB", "m_ActT",
+           "I_ActT", "m_AuxB", "I_AuxB",                                  // linkage
            "displacement_noise", "displacement_quantum", "force_noise", "latency", "seed"},
           "the active bearing");
   o.hold_concentric = m.choice("control", {"cascade", "hold-concentric"}, "cascade") == "hold-concentric";

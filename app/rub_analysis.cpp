@@ -19,7 +19,8 @@ namespace {
 using rotor::RubHistory;
 using rotor::RubState;
 
-const char* const kForceLabel = "la_N (average force La_N/dt) [N]";
+const char* const kForceLabel = "la_N (average force over the output interval) [N]";
+const char* const kForceLabelBefore = "la_N (average force La_N/dt) [N]";  // files before (S11a)
 const char* const kActiveLabel = "active [-]";
 
 std::string frame_list(const Model& model) {
@@ -97,7 +98,8 @@ RubHistory rub_history_from_h5(const std::string& path, const Model& model, cons
   const std::string contact_group = "links/" + spec.contact;
   const Eigen::MatrixXd links = read_series(path, contact_group);
   const std::vector<std::string> labels = read_column_labels(path, contact_group);
-  const int c_force = column(labels, kForceLabel, path, contact_group);
+  const bool before = std::find(labels.begin(), labels.end(), kForceLabelBefore) != labels.end();
+  const int c_force = column(labels, before ? kForceLabelBefore : kForceLabel, path, contact_group);
   const int c_active = column(labels, kActiveLabel, path, contact_group);
   const Eigen::Index rows = links.rows();
   for (size_t i = 0; i < bodies.size(); ++i) {

@@ -7,8 +7,9 @@
 // History from a result file (RubSpec names the parts), at every output row k:
 //   (RA1) rotor centre relative to the ring centre: (x_k, y_k) = r(disk_frame) - r(ring_frame),
 //         world x-y components, the frames evaluated at the row's q (objects/<body>/data)
-//   (RA2) contact force la_N,k = column "la_N (average force La_N/dt)" of links/<contact>/data
-//         (a force [N], clipped at 0), contact flag c_k = column "active"
+//   (RA2) contact force la_N,k = column "la_N (average force over the output interval)" of
+//         links/<contact>/data (S11a) (a force [N], clipped at 0; files written before (S11a):
+//         "la_N (average force La_N/dt)"), contact flag c_k = column "active"
 //   (RA3) spin angle gamma_k: the angle phi of the planar body that carries disk_frame (or of
 //         spin_body), the integral of the prescribed speed of a spinning linear body (a rotor),
 //         or spin_speed t for a constant spin

@@ -936,7 +936,7 @@ std::vector<Column> summary_columns(const SweepSpec& spec, const std::vector<Cas
                    rub([](const CaseResult& r) { return r.rub.summary.impacts; }));
         break;
       case SweepQuantity::kPeakForce:
-        add_number("peak_force", "N", "largest contact force la_N = La_N/dt", false,
+        add_number("peak_force", "N", "largest contact force la_N (average over the output interval)", false,
                    rub([](const CaseResult& r) { return r.rub.peak_force; }));
         break;
       case SweepQuantity::kMeanForce:

@@ -70,6 +70,8 @@ Data make_data(const Model& model) {
   data.gd_begin = Eigen::VectorXd::Zero(m);
   data.g_end = Eigen::VectorXd::Zero(m);
   data.La = Eigen::VectorXd::Zero(m);
+  data.interval_stats.La = Eigen::VectorXd::Zero(m);
+  data.interval_stats.active.assign(model.contacts.size(), 0);
   data.La_position = Eigen::VectorXd::Zero(m);
   init_control(model, data);
 
@@ -198,6 +200,22 @@ Data make_data(const Model& model) {
   }
   data.step_stats = StepStats();
   return data;
+}
+
+void reset_interval(IntervalStats& is) {
+  is.steps = 0;
+  is.max_iterations = 0;
+  is.max_residual = 0.0;
+  is.nonconverged = 0;
+  is.max_penetration = 0.0;
+  is.time = 0.0;
+  is.La.setZero();
+  std::fill(is.active.begin(), is.active.end(), static_cast<unsigned char>(0));
+}
+
+double average_force(const Model& model, const Data& data, int row) {
+  const IntervalStats& is = data.interval_stats;
+  return is.time > 0.0 ? is.La(row) / is.time : data.La(row) / model.options.dt;
 }
 
 }  // namespace rubsim

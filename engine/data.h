@@ -80,15 +80,23 @@ struct StepStats {
   bool retried = false;
 };
 
-/// Worst figures since the last output row (the solver series reports them per row, so no step's
-/// trouble is hidden between rows).
+/// Figures since the last output row: the worst solver figures (the solver series reports them
+/// per row, so no step's trouble is hidden between rows) and the impulses summed over the steps
+/// (S11a), so that a row's average force la = sum La / sum dt keeps every impulse between rows
+/// and does not depend on dt (an impact's La / dt of one step would grow as 1 / dt).
 struct IntervalStats {
   int steps = 0;
   int max_iterations = 0;
   double max_residual = 0.0;
   int nonconverged = 0;
   double max_penetration = 0.0;
+  double time = 0.0;                  ///< sum of the steps' dt [s]
+  Eigen::VectorXd La;                 ///< m impulses summed over the steps [N s]
+  std::vector<unsigned char> active;  ///< per contact: active in at least one of the steps
 };
+
+/// Starts a new output interval (no allocation).
+void reset_interval(IntervalStats& is);
 
 /// Totals over a run.
 struct RunStats {
@@ -156,5 +164,10 @@ struct Data {
 
 /// Sizes a Data for the model and sets the initial state q0, u0 at t0 (allocates).
 Data make_data(const Model& model);
+
+/// (S11a) Average force of constraint row `row` over the output interval so far:
+/// sum La / sum dt over its steps [N or N m]; before the interval's first step the last step's
+/// La / dt.
+double average_force(const Model& model, const Data& data, int row);
 
 }  // namespace rubsim

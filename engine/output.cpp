@@ -62,9 +62,9 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     for (int i = 0; i < nt; ++i) l.push_back(std::string("gd_") + t_names[i] + " [m/s]");
     l.push_back("La_N (impulse) [N s]");
     for (int i = 0; i < nt; ++i) l.push_back(std::string("La_") + t_names[i] + " (impulse) [N s]");
-    l.push_back("la_N (average force La_N/dt) [N]");
+    l.push_back("la_N (average force over the output interval) [N]");
     for (int i = 0; i < nt; ++i)
-      l.push_back(std::string("la_") + t_names[i] + " (average force La_" + t_names[i] + "/dt) [N]");
+      l.push_back(std::string("la_") + t_names[i] + " (average force over the output interval) [N]");
     l.push_back("active [-]");
     width = std::max(width, l.size());
     contact_series_.push_back(writer_.add_series(
@@ -77,7 +77,8 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     std::vector<std::string> l{"time"};
     for (int i = 0; i < n; ++i) l.push_back("g_B[" + std::to_string(i) + "] [m or rad]");
     for (int i = 0; i < n; ++i) l.push_back("La_B[" + std::to_string(i) + "] (impulse) [N s or N m s]");
-    for (int i = 0; i < n; ++i) l.push_back("la_B[" + std::to_string(i) + "] (average force) [N or N m]");
+    for (int i = 0; i < n; ++i)
+      l.push_back("la_B[" + std::to_string(i) + "] (average force over the output interval) [N or N m]");
     width = std::max(width, l.size());
     joint_series_.push_back(writer_.add_series("links/" + k.name,
                                                std::string(to_string(k.kind)) + " joint", l));
@@ -136,7 +137,7 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
 
 void Output::write(const Model& model, Data& data) {
   double* r = row_.data();
-  const double dt = model.options.dt;
+  auto interval_force = [&](int row) { return average_force(model, data, row); };  // (S11a)
   for (size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     r[0] = data.t;
@@ -151,8 +152,8 @@ void Output::write(const Model& model, Data& data) {
     r[k++] = data.g_end(first);
     for (int i = 0; i < n; ++i) r[k++] = row_velocity(data.rows[static_cast<size_t>(first + i)], data.u);
     for (int i = 0; i < n; ++i) r[k++] = data.La(first + i);
-    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i) / dt;
-    r[k++] = data.active[c];
+    for (int i = 0; i < n; ++i) r[k++] = interval_force(first + i);
+    r[k++] = (data.active[c] || data.interval_stats.active[c]) ? 1.0 : 0.0;
     writer_.append(contact_series_[c], r, k);
   }
   for (size_t j = 0; j < model.joints.size(); ++j) {
@@ -161,7 +162,7 @@ void Output::write(const Model& model, Data& data) {
     r[k++] = data.t;
     for (int i = 0; i < n; ++i) r[k++] = data.g_end(first + i);
     for (int i = 0; i < n; ++i) r[k++] = data.La(first + i);
-    for (int i = 0; i < n; ++i) r[k++] = data.La(first + i) / dt;
+    for (int i = 0; i < n; ++i) r[k++] = interval_force(first + i);
     writer_.append(joint_series_[j], r, k);
   }
   for (size_t e = 0; e < model.force_elements.size(); ++e) {
@@ -202,7 +203,6 @@ void Output::write(const Model& model, Data& data) {
                             static_cast<double>(is.max_iterations), is.max_residual,
                             static_cast<double>(is.nonconverged), is.max_penetration};
   writer_.append(solver_series_, stats, 15);
-  data.interval_stats = IntervalStats();
 }
 
 }  // namespace rubsim

@@ -1,8 +1,9 @@
 // (S11) HDF5 time histories in the h5plotserie layout (docs/hdf5-layout.md).
 //
 //   objects/<body>      time, q, u                              per output row
-//   links/<contact>     time, g_N, gd (after the step), La (impulse over the step) [N s],
-//                       la = La/dt (average force) [N], active
+//   links/<contact>     time, g_N, gd (after the step), La (impulse over the last step) [N s],
+//                       la (S11a): average force over the output interval [N], active (in any
+//                       step of the interval)
 //   links/<joint>       time, g_B, La_B [N s], la_B [N]
 //   links/<element>     time, the force element's own columns (ForceElement::output_labels)
 //   observers/signals   time, every signal (engine/control.h), as held at the row

@@ -27,6 +27,7 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
     ++summary.output_rows;
   }
   if (options.observer) options.observer(model, data);
+  reset_interval(data.interval_stats);
   const long n_steps = std::lround((o.t_end - data.t) / o.dt);
   const long flush_every = std::max(1L, std::lround(o.flush_interval / o.dt));
   long body_frames = 0;
@@ -54,6 +55,7 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
         if (!all_frames) evaluate_frames(model, data);
         options.observer(model, data);
       }
+      reset_interval(data.interval_stats);  // (S11a) the row closed the interval
     }
     if (output && k % flush_every == 0) output->flush();
     if (options.progress) {

@@ -43,6 +43,9 @@ void step(const Model& model, Data& data) {
   is.max_residual = std::max(is.max_residual, data.step_stats.solve.residual);
   is.nonconverged += data.step_stats.solve.status == SolveStatus::kConverged ? 0 : 1;
   is.max_penetration = std::max(is.max_penetration, data.step_stats.max_penetration);
+  is.time += model.options.dt;  // (S11a)
+  is.La += data.La;
+  for (size_t c = 0; c < is.active.size(); ++c) is.active[c] |= data.active[c];
 }
 
 }  // namespace rubsim

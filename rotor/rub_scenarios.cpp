@@ -320,8 +320,10 @@ RubSample rub_sample(const Model& m, const Data& d, const RubRecipe& recipe) {
   RubSample s;
   for (int c : recipe.contacts) {
     const int row = m.contact_row[static_cast<std::size_t>(c)];
-    s.contact = s.contact || d.active[static_cast<std::size_t>(c)];
-    s.la_N += std::max(0.0, d.La(row) / m.options.dt);
+    // (S11a) over the output interval: impacts between rows count, and la_N does not grow as 1/dt
+    s.contact = s.contact || d.active[static_cast<std::size_t>(c)] ||
+                d.interval_stats.active[static_cast<std::size_t>(c)];
+    s.la_N += std::max(0.0, average_force(m, d, row));
   }
   for (const HuntCrossleyContact* hc : recipe.hunt_crossley) {
     const HuntCrossleyState h = hc->state(m, d);

@@ -6,7 +6,7 @@
         [--markdown FILE]
 
 For each run, over the whole run and before (t < T) and after (t >= T) the split time T:
-  peak force      max of la_N (average force La_N/dt) [N] over the output rows
+  peak force      max of la_N (average force over the output interval) [N] over the output rows
   mean force      mean of la_N over the output rows [N]
   peak deflection max of the rotor deflection [m]: the radius of the rotor centre at the bearing
                   in world coordinates (rub scenarios: the FE node at the bearing, as

@@ -14,7 +14,7 @@ WHAT is one of (several, comma-separated, give one PNG with a panel each)
               measure it [T Figs. 2.21, 4.2, 4.6, 4.16, 5.5], the circle of the clearance around
               the ring centre at rest; --relative: relative to the ring centre (r_N of
               [T Fig. 2.11]), where the circle is the contact boundary
-  force       contact force la_N [N] over time (the average-force column La_N/dt, never the
+  force       contact force la_N [N] over time (the average force over the output interval, never the
               impulse La_N) [T Figs. 2.22 a, 4.1 a, 4.4, 4.7, 4.15 a, 5.4]; --versus speed: the
               peak force of each revolution over the spin speed [rpm] [T Fig. 4.5]
   deflection  rotor deflection [mm] over time, the radius of the orbit (world, or --relative),
@@ -147,7 +147,7 @@ class Series:
 
     def find(self, symbol, required=True):
         """Index of the column whose label is `symbol`, or starts with `symbol` and a space or
-        a bracket (`la_N` finds `la_N (average force La_N/dt) [N]`)."""
+        a bracket (`la_N` finds `la_N (average force over the output interval) [N]`)."""
         for i, lab in enumerate(self.labels):
             if lab == symbol:
                 return i
@@ -691,8 +691,8 @@ def draw_force(ax, f, a, label, k):
     m = t_mask(s.t, a)
     ax.plot(s.t[m], s.data[m, i], "-", color=COLOURS[k], lw=0.7, label=label)
     ax.set_xlabel("time t [s]")
-    ax.set_ylabel("contact force la_N (La_N/dt) [N]")
-    title(ax, "Contact force", "%s, average force over the step" % contact)
+    ax.set_ylabel("contact force la_N [N]")
+    title(ax, "Contact force", "%s, average force over the output interval" % contact)
 
 
 def draw_rubstate(ax, f, a, label, k):

@@ -133,7 +133,7 @@ TEST_CASE("rub history from a result file equals the one recorded during the run
     live.x.push_back(d.q(0));  // the disk's centre; the ring frame is the world origin
     live.y.push_back(d.q(1));
     live.gamma.push_back(d.q(2));
-    live.la_N.push_back(std::max(0.0, d.La(m.contact_row[0]) / m.options.dt));
+    live.la_N.push_back(std::max(0.0, average_force(m, d, m.contact_row[0])));  // (S11a)
   };
   Data data = make_data(model);
   simulate(model, data, run);

@@ -180,12 +180,16 @@ TrackingStats track_on(const TrackingRun& run, const Model& model, const Actuato
     output = std::make_unique<Output>(model, run.output_path);
     output->write(model, data);
   }
+  reset_interval(data.interval_stats);
   TrackingStats r;
   long samples = 0, n = 0;
   const long steps = std::lround(run.t_end / run.dt);
   for (long s = 0; s < steps; ++s) {
     step(model, data);
-    if (output && (s + 1) % model.output_every == 0) output->write(model, data);
+    if (output && (s + 1) % model.output_every == 0) {
+      output->write(model, data);
+      reset_interval(data.interval_stats);
+    }
     const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
     if (st.samples == samples) continue;
     samples = st.samples;

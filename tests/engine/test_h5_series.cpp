@@ -169,7 +169,7 @@ TEST_CASE("H5Writer round trip: values, column labels, descriptions, attributes"
     const int ball = writer.add_series("objects/ball", "RigidBody ball", kBallLabels);
     const int contact = writer.add_series(
         "links/contact1", "Contact ball-ground",
-        {"time", "g_N [m]", "La_N (impulse) [N s]", "la_N (average force La_N/dt) [N]"});
+        {"time", "g_N [m]", "La_N (impulse) [N s]", "la_N (average force over the output interval) [N]"});
     writer.set_attribute("", "rubsim model", yaml);
     writer.set_attribute("/", "rubsim big", big);
     writer.set_attribute("", "dt [s]", 1e-4);

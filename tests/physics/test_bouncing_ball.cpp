@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/data.h"
+#include "engine/simulate.h"
 #include "engine/stages.h"
 #include "engine/step.h"
 #include "tests/support/models.h"
@@ -112,4 +113,61 @@ TEST_CASE("column of 50 balls: each contact carries the weight above it", "[phys
   }
   CHECK(data.u.cwiseAbs().maxCoeff() <= tol::kStickSpeed);
   CHECK(data.run_stats.max_penetration <= tol::kRestPenetration);
+}
+
+// (S11a) An output row's la is the impulse of its interval over the interval's time: the row
+// force of an impact does not grow as 1/dt (the single step's La/dt does), every impulse between
+// rows is kept (sum of la T_row = the total impulse, m (v_after - v_before) + m g t summed), and
+// a row is flagged in contact when a step inside it was, though its last step is not.
+TEST_CASE("output rows: the impact's average force over the interval is independent of dt",
+          "[physics][ball][output]") {
+  const double h0 = 0.05, e = 0.5, T_row = 2e-3, t_end = 0.16;
+  struct Rows {
+    double peak_row = 0.0, peak_step = 0.0, impulse = 0.0, p_change = 0.0;
+    int flagged_rows = 0, flagged_without_last_step = 0;
+  };
+  auto run = [&](double dt) {
+    Options o;
+    o.dt = dt;
+    o.t_end = t_end;
+    o.output_interval = T_row;
+    const Model model = test::bouncing_ball(h0, e, o, 0.1);
+    Data data = make_data(model);
+    const int row = model.contact_row[0];
+    Rows r;
+    const double p0 = data.u(1);  // m = 1 kg
+    RunOptions ro;
+    ro.observer = [&](const Model& m, const Data& d) {
+      if (d.t == 0.0) return;
+      const double la = average_force(m, d, row);
+      r.peak_row = std::max(r.peak_row, la);
+      r.impulse += la * T_row;
+      if (d.interval_stats.active[0]) {
+        ++r.flagged_rows;
+        if (!d.active[0]) ++r.flagged_without_last_step;
+      }
+    };
+    double peak_step = 0.0;
+    // the single step's La / dt, for the contrast (steps taken by hand to see each one)
+    {
+      Data d2 = make_data(model);
+      while (d2.t < t_end - 0.5 * dt) {
+        step(model, d2);
+        peak_step = std::max(peak_step, d2.La(row) / dt);
+      }
+    }
+    r.peak_step = peak_step;
+    simulate(model, data, ro);
+    r.p_change = (data.u(1) - p0) + test::kG * data.t;  // impulse of the contact = dp + m g t
+    return r;
+  };
+  const Rows a = run(1e-4), b = run(1e-5);
+  CAPTURE(a.peak_row, b.peak_row, a.peak_step, b.peak_step);
+  // the impacts' impulses 1 kg x (1 + e) v: about 1.5 N s at 0.99 m/s, i.e. ~740 N over 2 ms
+  REQUIRE(a.peak_row > 500.0);
+  REQUIRE(std::abs(b.peak_row - a.peak_row) < 0.02 * a.peak_row);
+  REQUIRE(b.peak_step > 5.0 * a.peak_step);  // what a row would show without (S11a)
+  REQUIRE(std::abs(a.impulse - a.p_change) < 1e-9 * std::max(1.0, a.p_change));
+  REQUIRE(std::abs(b.impulse - b.p_change) < 1e-9 * std::max(1.0, b.p_change));
+  REQUIRE(a.flagged_without_last_step > 0);  // bounces that begin and end inside one row
 }

@@ -354,6 +354,29 @@ rub_scenario:
   CHECK(o.model.k_i_lin == Approx(0.9 * o0.model.k_i_lin));
   CHECK(o.model.C.isApprox(o0.model.C));
 
+  // the linkage's masses: plant body and controller model from the same parameters
+  const Model heavy = parse_scenario(
+      replaced(good, "    law: feedback-linearisation\n",
+               "    law: feedback-linearisation\n    m_AuxB: 2.4\n    m_ActT: 1.0\n"),
+      "bad.yaml");
+  const auto body_mass = [](const Model& model, const std::string& name) {
+    for (const Body& b : model.bodies)
+      if (b.name == name) return b.m;
+    return -1.0;
+  };
+  CHECK(body_mass(heavy, "active_bearing/ring") == 2.4);
+  CHECK(body_mass(heavy, "active_bearing/armature60") == 1.0);
+  CHECK(body_mass(m, "active_bearing/ring") == 1.2);
+  const auto& oh =
+      dynamic_cast<const control::CascadeController&>(*heavy.controllers[0].controller).options();
+  // (BM1) of the heavier linkage, with the same relative model error 1.2: about 1.4 kg more on
+  // each actuator's diagonal (1.2 kg of ring through J, 0.2 kg of armature)
+  CHECK(oh.model.M(0, 0) > o.model.M(0, 0) + 1.2 * 0.5);
+  CHECK(oh.model.M(1, 1) > o.model.M(1, 1) + 1.2 * 0.5);
+  CHECK_THROWS_WITH(parse_scenario(replaced(good, "    law: feedback-linearisation\n",
+                                            "    law: feedback-linearisation\n    m_AuxB: 0\n"),
+                                   "bad.yaml"),
+                    Contains("m_AuxB [kg]") && Contains("must be > 0"));
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "mass: 0.2", "mass: -1.5"), "bad.yaml"),
                     Contains("model_error") && Contains("mass") && Contains("> -1"));
   CHECK_THROWS_WITH(parse_scenario(replaced(good, "a: -200", "a: 200"), "bad.yaml"),

@@ -39,7 +39,7 @@ h.require_modules()
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
-LA_N = "la_N (average force La_N/dt) [N]"
+LA_N = "la_N (average force over the output interval) [N]"
 # disk_in_ring has no observers/rub_state: its disk's spin angle turns back (the run summary
 # says "not classified"); rubstate is checked there as an error below.
 WHATS_RING = ("orbit", "force", "deflection", "phase", "ring", "energy", "solver")
