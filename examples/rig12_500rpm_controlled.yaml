@@ -7,9 +7,9 @@
 # the gap.
 #
 # rubsim (rotor/README.md "Controlled rub scenarios", docs/validation.md): synchronous full
-# annular rub from the second revolution in contact, 18.6 N mean, 19.4 N peak in the last
-# revolution against 2.5 kN mean uncontrolled (-99.2 %; 27.5 N peak after the first revolution;
-# 312 N at the catch, one step of 1e-4 s); the rotor deflection 0.298 mm mean, 0.307 mm at most
+# annular rub from the second revolution in contact, 18.5 N mean, 19.4 N peak in the last
+# revolution against 2.5 kN mean uncontrolled (-99.2 %; 27.6 N peak after the first revolution;
+# 248 N at the catch, its impulse over one 2e-4 s output interval); the rotor deflection 0.298 mm mean, 0.307 mm at most
 # over the last 0.1 s (yield compensation (C21a), docs/controller.md; the actuators' current map
 # with the [T 2.79] compensation, (C14)).
 # `rubsim run` this file with `--twin` naming the uncontrolled twin's result for the reductions.

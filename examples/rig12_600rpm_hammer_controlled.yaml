@@ -27,14 +27,15 @@
 # v_target_max 0.02 m/s (C21b): the ring target slews instead of jumping across the bearing when
 # the free orbit passes near the centre (phi flips by pi); without it the ring's own swings caused
 # most impacts after the first (peak 294 N, 14 impacts).
-# Measured (rubsim run this file --twin the uncontrolled twin's result; dt 2e-5 / 1e-5 s; la_N
-# at the 5 kHz output rows): rub state "no contact" (17 of 20 revolutions, 3 partial rub), 1
-# activation (1.0042 s), 4 / 2 impacts, peak 83 N at the first impact (1.7 N after the first
-# revolution), mean 0.06 N to 3.0 s (uncontrolled: 4.2 kN peak, 2.7 kN mean: -98 % and -100 %),
+# Measured (rubsim run this file --twin the uncontrolled twin's result; dt 2e-5 s; la_N the
+# average force over each 5 kHz output row, docs/theory.md (S11a)): rub state "no contact" (16 of
+# 19 revolutions, 3 partial rub), 1 activation (1.0042 s), 6 impacts, peak 284 N at the first
+# impact (28 N after the first revolution), mean 0.11 N to 3.0 s (uncontrolled: 4.2 kN peak,
+# 2.7 kN mean: -93 % and -100 %),
 # largest deflection 0.358 mm (1.19 delta0, at the first impact; uncontrolled 0.52 mm: -31 %,
 # [T] -40 %), controller off and the ring concentric from 2.51 s. Blows of 80, 100 and 150 N
-# (dt 2e-5; 100 and 150 N also 1e-5): no whirl, 1 activation, off by 1.97-2.73 s, peaks
-# 30-159 N; from 165 N (the window's edge) rolling backward whirl (r_w -133); the 500 N blow of
+# (dt 2e-5; 100 and 150 N also 1e-5 before (S11a)): no whirl, 1 activation, off by 1.97-2.73 s,
+# peaks 116-309 N; from 165 N (the window's edge) rolling backward whirl (r_w -133); the 500 N blow of
 # earlier sessions locks into it within 0.1 s. At 50 N (which alone never touches the ring) the
 # catch leaves a light partial rub that the ring's own push keeps up (docs/controller.md (C17a),
 # measured before the current map's compensation of session 5). v_target_max is not used in the

@@ -7,7 +7,8 @@
 # rubsim: on the raw rotor centre NOT reproduced. The drive's 3rd-order load drives a free 3x
 # orbit of 0.245-0.267 mm before the exciter (0.5-1.0 s); the exciter's 1x response under the load
 # is only about 0.1 mm. On the raw rotor centre the cascade (a synchronous tracker behind a ~43 Hz
-# actuator loop) chases the 3x: with r_limit = 0.15 mm 53 activations, 14.7 kN peak; with r_limit
+# actuator loop) chases the 3x (peaks of session 5, before (S11a): one step's La / dt): with
+# r_limit = 0.15 mm 53 activations, 14.7 kN peak; with r_limit
 # = 0.29 mm (above the 3x orbit) 8 activations, partial rub with impacts, peak 7.96 kN, mean
 # 87.9 N against 122 N (-28 %), deflection up to 0.32 mm, no contact at the end.
 # Here the cascade follows the synchronous (1x) component of the orbit, (C26) of
@@ -18,9 +19,11 @@
 # --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)); in
 # contact the actuator loop is the compliant one of (C9a) (contact_poles: real poles -10 and
 # -600 1/s, a soft, damped ring): 1 activation at 1.015 s, synchronous full annular rub in 18 of
-# 21 revolutions, permanent contact over the last 0.3 s at 27-302 N (mean 145 N; the last
-# revolution 302 N peak against the twin's 463 N), the catch 714 N, the mean after 1 s 134 N
-# against 126 N (+6 %: the rotor's 3x resonance presses the ring; [T] 20-120 N, -80 %), the
+# 21 revolutions, permanent contact over the last 0.3 s at 25-305 N (mean 145 N; the last
+# revolution 305 N peak against the twin's 464 N), the catch 1562 N (la_N averaged over each
+# 2e-4 s output row, (S11a); 0.95-2.0 kN over 2225-2241 rpm), the mean after 1 s 136 N against
+# 126 N (+8 %: the ring has to follow the rotor's 3x ripple of +-0.074 mm, +-92-113 N of its
+# inertia, docs/validation.md; [T] 20-120 N, -80 %), the
 # deflection 0.147 mm mean over the last 0.3 s, 0.217 mm at most after the catch ([T]: below
 # 0.16 mm). The same at dt 1e-5. With the stiff loop of [T Table 2.4] in contact as well the
 # rub stays partial (contact 47 % of the last revolution, -44 % mean); docs/controller.md

@@ -5,17 +5,19 @@
 # controller switches on a few milliseconds after the load and holds synchronous full annular rub,
 # the contact force reduced by 87 %.
 # rubsim: on the raw rotor centre not reproduced: with r_limit = 0.15 mm below the drive's
-# 0.25-0.27 mm pre-load 3x orbit 38 activations, peak 18.3 kN against 846 N; with r_limit =
-# 0.29 mm (no activation before the load, [T 2.5]) 7 activations, partial rub with impacts, peak
-# 8.69 kN, mean 95.3 N against 142 N uncontrolled (-33 %), deflection up to 0.32 mm. Here, as in
+# 0.25-0.27 mm pre-load 3x orbit 38 activations; with r_limit = 0.29 mm (no activation before
+# the load, [T 2.5]) 7 activations, partial rub with impacts, mean 95.3 N against 142 N
+# uncontrolled (-33 %), deflection up to 0.32 mm (session 5). Here, as in
 # rig40_2233rpm_controlled.yaml (see there, also for how narrow the tuning is), the cascade
 # follows the synchronous component of the orbit (C26) (orbit_filter, two sections of 5.5 ms,
 # r_limit 0.06 mm on |r_1x|, r_release 0.01 mm) with the compliant contact loop (C9a). Measured
 # (dt 2e-5, --twin of the uncontrolled file; the current map with the [T 2.79] compensation): 1
 # activation at 1.014 s, synchronous full annular rub in 18 of 21 revolutions, permanent contact
-# over the last 0.3 s at 28-299 N (mean 145 N), an 8.6 kN catch and a 7.8 kN impact in the
-# revolution after it, the mean force +5.5 % against the twin ([T] -87 %), deflection 0.147 mm
-# mean over the last 0.3 s, 0.215 mm at most after 1.1 s. The regime is [T]'s, the force is not.
+# over the last 0.3 s at 28-302 N (mean 145 N), a 978 N catch (la_N the average over each
+# 2e-4 s output row, docs/theory.md (S11a); the step-sampled force of session 5 showed 8.6 kN),
+# the mean force +2 % against the twin ([T] -87 %), deflection 0.147 mm mean over the last
+# 0.3 s, 0.215 mm at most after 1.1 s. The regime is [T]'s, the force is not: the ring follows
+# the rotor's 3x ripple (docs/validation.md, 2233 rpm).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (22 revolutions) after the unbalance
