@@ -423,3 +423,63 @@ TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular
   CHECK(cascade.options().contact_gains);
   CHECK(st.trajectory.activations == 1);
 }
+
+TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [T 4.1.1]'s force",
+          "[rotor][rub][yaml][controlled]") {
+  // examples/studies/rig40_resonance_{un,}controlled.yaml (1.6 s each): the drive's 3rd order on
+  // the first mode, as [T 3.1.2] has it at 2230-2240 rpm. Uncontrolled: partial rub with
+  // impacts of [T]'s size; controlled ([T Table 2.4]'s poles, the 1x filter (C26)): permanent
+  // contact detunes the resonance, synchronous full annular rub at "between 20 N and 120 N",
+  // the deflection "below 0.16 mm".
+  struct Result {
+    rotor::RubClassification c;
+    double late_deflection = 0.0, late_min_force = 1e30, late_max_force = 0.0;
+    long activations = -1;
+  };
+  auto run = [](const std::string& name) {
+    const std::string path = kExamples + "studies/" + name;
+    const Model model = parse_scenario(slurp(path), path);
+    RunRubAnalysis rub(model);
+    REQUIRE(rub.active());
+    const int disk = model.find_frame("rotor/node15");
+    REQUIRE(disk >= 0);
+    int rub_contact = -1;
+    for (size_t k = 0; k < model.contacts.size(); ++k)
+      if (model.contacts[k].name == "rub") rub_contact = static_cast<int>(k);
+    REQUIRE(rub_contact >= 0);
+    Result r;
+    Data data = make_data(model);
+    RunOptions o;
+    o.observer = rub.observer([&](const Model& m, const Data& d) {
+      if (d.t < 1.3) return;  // the last 0.3 s
+      const Eigen::Vector3d p = d.frames[static_cast<size_t>(disk)].r;
+      r.late_deflection = std::max(r.late_deflection, std::hypot(p.x(), p.y()));
+      const double la = average_force(m, d, m.contact_row[static_cast<size_t>(rub_contact)]);
+      r.late_min_force = std::min(r.late_min_force, la);
+      r.late_max_force = std::max(r.late_max_force, la);
+    });
+    simulate(model, data, o);
+    rub.finish("");
+    r.c = rub.classification();
+    if (!model.controllers.empty())
+      r.activations =
+          static_cast<const control::CascadeState&>(*data.controllers[0].state).trajectory.activations;
+    return r;
+  };
+  const Result u = run("rig40_resonance_uncontrolled.yaml");
+  const Result c = run("rig40_resonance_controlled.yaml");
+  const rotor::RubSummary su = rotor::summarize(u.c.revolutions);
+  INFO("uncontrolled peak " << su.peak_force << " N; controlled last 0.3 s " << c.late_min_force
+                            << " - " << c.late_max_force << " N, deflection "
+                            << c.late_deflection * 1e3 << " mm");
+  CHECK(u.c.revolutions.back().state == rotor::RubState::kPartialRub);
+  CHECK(su.peak_force > 400.0);  // 517 N ([T]: up to 600 N)
+  const rotor::RevolutionStats& last = c.c.revolutions.back();
+  CHECK(last.state == rotor::RubState::kFullAnnularRub);
+  CHECK(last.contact_fraction == 1.0);
+  CHECK(c.activations == 1);
+  CHECK(c.late_min_force > 10.0);    // 23 N: the contact is never lost
+  CHECK(c.late_max_force < 120.0);   // 56 N ([T]: 20-120 N)
+  CHECK(c.late_deflection > 0.05e-3);  // the rotor is deflected: the 1x of the 500 N load
+  CHECK(c.late_deflection < 0.16e-3);  // 0.099 mm ([T]: below 0.16 mm)
+}
