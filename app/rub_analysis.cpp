@@ -384,6 +384,7 @@ RunForces run_forces(const rotor::RubHistory& h, double t_from) {
   }
   const double span = h.t[n - 1] - h.t[k0];
   f.mean_force = span > 0.0 ? impulse / span : f.peak_force;
+  if (k0 + 1 < n) f.row_interval = h.t[k0 + 1] - h.t[k0];
   return f;
 }
 
@@ -425,6 +426,13 @@ std::string format_twin_comparison(const RunForces& c, const RunForces& u,
     << "  peak after 1st rev.:  " << c.peak_after_first_revolution << " N against "
     << u.peak_after_first_revolution << " N ("
     << reduction(c.peak_after_first_revolution, u.peak_after_first_revolution) << ")\n";
+  // (S11a) a row's force is the average over its output interval: impact peaks compare only at
+  // equal intervals
+  const double a = c.row_interval, b = u.row_interval;
+  if (a > 0.0 && b > 0.0 && std::abs(a - b) > 1e-6 * std::max(a, b))
+    o << "  note: rows every " << a << " s here, every " << b
+      << " s in the twin: impact peaks are averages over different intervals (docs/theory.md "
+         "(S11a))\n";
   return o.str();
 }
 

@@ -103,6 +103,8 @@ struct RunForces {
   double mean_force = 0.0;   ///< [N]
   double peak_after_first_revolution = 0.0;  ///< [N]; 0 if the run is shorter
   int samples = 0;           ///< samples used
+  double row_interval = 0.0;  ///< spacing of the first two samples used [s] (0: one sample):
+                              ///< the output interval the forces are averaged over (S11a)
 };
 
 /// (RA4) of a history. Throws std::invalid_argument if no sample lies at or after t_from.

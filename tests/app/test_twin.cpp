@@ -54,6 +54,13 @@ TEST_CASE("twin comparison: peak, mean and peak after the first revolution from 
   const std::string text = format_twin_comparison(run_forces(synthetic(0.1), 1.0), f, "twin.h5");
   CHECK_THAT(text, Catch::Contains("(-90.0 %)"));  // every figure scaled by 0.1
   CHECK_THAT(text, Catch::Contains("twin.h5"));
+  CHECK(f.row_interval == Approx(0.01));
+  CHECK_THAT(text, !Catch::Contains("note:"));  // equal output intervals
+  // a twin written at another output interval: its impact peaks are averages over other times
+  RunForces coarse = f;
+  coarse.row_interval = 0.02;
+  CHECK_THAT(format_twin_comparison(f, coarse, "twin.h5"),
+             Catch::Contains("note: rows every 0.01 s here, every 0.02 s in the twin"));
 }
 
 TEST_CASE("twin comparison: the history read back from observers/rotor_phase is the one written",
