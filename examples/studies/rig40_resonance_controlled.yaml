@@ -9,7 +9,8 @@
 # rotor at the contact disk and detunes the resonance ([T 1]: "a shift of the resonant
 # frequencies of a rubbing rotor running at a critical speed"), so the 3x ripple that costs
 # rig40_2233rpm_controlled.yaml its +-92-113 N is gone. Not reproduced here: the catch (impacts
-# to 1.2 kN in the first 0.1 s, while the ring closes in on the still-large 3x orbit), and the
+# to 1.2 kN in the first 0.1 s, while the ring closes in on the still-large 3x orbit; the ring
+# yields under them and the deflection reaches 0.37 mm once, at 1.01 s), and the
 # twin's steady level (its impacts detune the resonance too); docs/validation.md.
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
