@@ -25,7 +25,8 @@
 # 126 N (+8 %: the ring has to follow the rotor's 3x ripple of +-0.074 mm, +-92-113 N of its
 # inertia, docs/validation.md; [T] 20-120 N, -80 %), the
 # deflection 0.147 mm mean over the last 0.3 s, 0.217 mm at most after the catch ([T]: below
-# 0.16 mm). The same at dt 1e-5. With the stiff loop of [T Table 2.4] in contact as well the
+# 0.16 mm). The same at dt 1e-5. Not robust in the exciter's phase (here 0): at 1.0, 1.5, 3.0,
+# 3.5, 5.0 and 5.5 rad the run ends in partial rub (docs/validation.md). With the stiff loop of [T Table 2.4] in contact as well the
 # rub stays partial (contact 47 % of the last revolution, -44 % mean); docs/controller.md
 # (C9a), (C26) has the scans (filter tau, poles).
 options:

@@ -395,7 +395,8 @@ TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular
           "[rotor][rub][yaml][controlled]") {
   // examples/rig40_2233rpm_controlled.yaml as it is (1.6 s): the cascade on the orbit's 1x
   // component (C26) with the compliant contact loop (C9a). [T 4.1.1]: synchronous full annular
-  // rub, deflection below 0.16 mm.
+  // rub, deflection below 0.16 mm. Only at this exciter phase (and 5 more of 12): at the other
+  // six the run ends in partial rub (docs/validation.md); the resonance study below is robust.
   const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
   const Model model = parse_scenario(slurp(path), path);
   RunRubAnalysis rub(model);
@@ -436,9 +437,12 @@ TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [
     double late_deflection = 0.0, late_min_force = 1e30, late_max_force = 0.0;
     long activations = -1;
   };
-  auto run = [](const std::string& name) {
+  auto run = [](const std::string& name, const std::string& exciter_phase = "0") {
     const std::string path = kExamples + "studies/" + name;
-    const Model model = parse_scenario(slurp(path), path);
+    const Model model = parse_scenario(
+        replaced(slurp(path), "order: 1, phase: 0, ramp: 0}",
+                 "order: 1, phase: " + exciter_phase + ", ramp: 0}"),
+        path);
     RunRubAnalysis rub(model);
     REQUIRE(rub.active());
     const int disk = model.find_frame("rotor/node15");
@@ -482,4 +486,10 @@ TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [
   CHECK(c.late_max_force < 120.0);   // 56 N ([T]: 20-120 N)
   CHECK(c.late_deflection > 0.05e-3);  // the rotor is deflected: the 1x of the 500 N load
   CHECK(c.late_deflection < 0.16e-3);  // 0.099 mm ([T]: below 0.16 mm)
+  // The same at an exciter phase where rig40_2233rpm_controlled.yaml ends in partial rub.
+  const Result c3 = run("rig40_resonance_controlled.yaml", "3.0");
+  CHECK(c3.c.revolutions.back().state == rotor::RubState::kFullAnnularRub);
+  CHECK(c3.late_min_force > 10.0);
+  CHECK(c3.late_max_force < 120.0);   // 58 N
+  CHECK(c3.late_deflection < 0.16e-3);
 }
