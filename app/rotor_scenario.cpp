@@ -422,7 +422,7 @@ rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
     if (law == "set-valued")
       c.allow({"law", "friction", "mu", "e", "edge_planes"}, "a set-valued rub contact");
     else
-      c.allow({"law", "friction", "mu", "edge_planes", "c_c", "alpha", "v_eps"},
+      c.allow({"law", "friction", "mu", "edge_planes", "c_c", "alpha", "v_eps", "slip"},
               "a Hunt-Crossley rub contact");
     o.contact_law = law == "set-valued" ? rotor::RubContactLaw::kSetValued
                                         : rotor::RubContactLaw::kHuntCrossley;
@@ -447,6 +447,10 @@ rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
     positive(c, "alpha", "s/m", o.alpha, true);
     o.v_eps = c.number("v_eps", "m/s", o.v_eps);
     positive(c, "v_eps", "m/s", o.v_eps);
+    if (c.has("slip"))  // (H3) or [T 2.75]'s rotation-only (H3a), contacts/regularised.h
+      o.friction_slip = c.choice("slip", {"contact-points", "spin"}) == "spin"
+                            ? FrictionSlip::kSpin
+                            : FrictionSlip::kContactPoints;
   }
   if (m.has("drive")) {
     const MapReader d = m.sub("drive");

@@ -138,7 +138,11 @@ HuntCrossleyState HuntCrossleyContact::state(const Model& model, const Data& dat
   const ContactGeometry geo = geometry(p_, F1, F2);
   const Eigen::Vector3d v_rel = point_velocity(F1, geo.p1) - point_velocity(F2, geo.p2);
   const double gd_N = geo.n.dot(v_rel);               // (H1)
-  const Eigen::Vector3d gd_T = v_rel - gd_N * geo.n;  // (H3)
+  Eigen::Vector3d gd_T = v_rel - gd_N * geo.n;  // (H3)
+  if (p_.slip == FrictionSlip::kSpin) {         // (H3a) [T 2.75]: the rotation only
+    const Eigen::Vector3d v_spin = F1.omega.cross(geo.p1 - F1.r) - F2.omega.cross(geo.p2 - F2.r);
+    gd_T = v_spin - geo.n.dot(v_spin) * geo.n;
+  }
   HuntCrossleyState s;
   s.n = geo.n;
   s.p1 = geo.p1;
@@ -173,6 +177,11 @@ std::shared_ptr<const HuntCrossleyContact> add_hunt_crossley_contact(
   p.alpha = alpha;
   p.mu = mu;
   p.v_eps = v_eps;
+  return add_hunt_crossley_contact(b, std::move(p));
+}
+
+std::shared_ptr<const HuntCrossleyContact> add_hunt_crossley_contact(ModelBuilder& b,
+                                                                     HuntCrossleyParameters p) {
   auto element = std::make_shared<const HuntCrossleyContact>(std::move(p));
   b.add_force_element(element);
   return element;

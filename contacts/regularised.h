@@ -11,6 +11,12 @@
 //        contact never pulls (no adhesion while it opens fast)
 //   (H3) tangential relative velocity  gd_T = (I - n n^T) (v1(p1) - v2(p2))  (slip, includes
 //        spin, whirl and the ring's own motion)
+//  (H3a) or, with FrictionSlip::kSpin, the thesis' slip [T 2.75]: only the bodies' rotation,
+//        gd_T = (I - n n^T) (omega_F1 x (p1 - r_F1) - omega_F2 x (p2 - r_F2)); for a disk of radius
+//        R_d in a ring of radius R_a that is (Omega R_d - omega_AuxB R_a) t, the sign of
+//        omega_rel = Omega - omega_AuxB up to the radii: the frames' translation (the whirl of the
+//        rotor centre, the ring's motion) does not enter, so the friction cannot follow a rolling
+//        motion to zero slip
 //   (H4) smoothed Coulomb friction   F_T = -mu F_N sat(|gd_T| / v_eps) gd_T / |gd_T|,
 //        sat x = sgn x for |x| > 1, x for |x| <= 1  [T 2.75-2.77]; below v_eps the force is
 //        linear in the slip, F_T = -mu F_N gd_T / v_eps
@@ -46,6 +52,12 @@
 
 namespace rubsim {
 
+/// The slip velocity the friction (H4) acts on.
+enum class FrictionSlip {
+  kContactPoints,  ///< (H3): the relative velocity of the material contact points (default)
+  kSpin,           ///< (H3a): only the rotation of both contours, as [T 2.75] (omega_rel)
+};
+
 /// Parameters of a Hunt-Crossley contact (contour 1 on frame1, contour 2 on frame2). The geometry
 /// follows engine/model.h's ContactKind and the set-valued contact of the same kind.
 struct HuntCrossleyParameters {
@@ -59,6 +71,7 @@ struct HuntCrossleyParameters {
   double alpha = 0.0;   ///< Hunt-Crossley damping [s/m], >= 0             (H2) [T 2.73]
   double mu = 0.0;      ///< Coulomb coefficient [-], >= 0 (0: frictionless) (H4) [T 2.75]
   double v_eps = 1e-3;  ///< slip velocity where sat saturates [m/s], > 0 (v_eps = 1/n_c) (H4)
+  FrictionSlip slip = FrictionSlip::kContactPoints;  ///< (H3) or [T 2.75]'s (H3a)
 };
 
 /// The contact state at one instant, all vectors in world coordinates.
@@ -68,7 +81,8 @@ struct HuntCrossleyState {
   double delta_dot = 0.0;  ///< penetration rate -gd_N [m/s]                           (H1)
   double F_N = 0.0;        ///< normal force magnitude [N], >= 0                       (H2)
   Eigen::Vector3d n = Eigen::Vector3d::Zero();     ///< unit normal, contour 2 into 1
-  Eigen::Vector3d gd_T = Eigen::Vector3d::Zero();  ///< slip velocity of 1 relative to 2 [m/s] (H3)
+  Eigen::Vector3d gd_T = Eigen::Vector3d::Zero();  ///< slip of 1 relative to 2 the friction acts
+                                                   ///< on [m/s], (H3) or (H3a)
   Eigen::Vector3d F_T = Eigen::Vector3d::Zero();   ///< friction force on contour 1 [N]  (H4)
   Eigen::Vector3d p1 = Eigen::Vector3d::Zero();    ///< contact point on contour 1 [m]
   Eigen::Vector3d p2 = Eigen::Vector3d::Zero();    ///< contact point on contour 2 [m]
@@ -123,6 +137,10 @@ std::shared_ptr<const HuntCrossleyContact> add_hunt_crossley_contact(
     ModelBuilder& b, const std::string& name, ContactKind kind, int frame1, int frame2,
     const Eigen::Vector2d& radii, const Eigen::Vector3d& normal, double c_c, double alpha,
     double mu, double v_eps);
+
+/// The same from a full parameter set (e.g. with FrictionSlip::kSpin).
+std::shared_ptr<const HuntCrossleyContact> add_hunt_crossley_contact(ModelBuilder& b,
+                                                                     HuntCrossleyParameters p);
 
 /// The Hunt-Crossley contact named `name` among the model's force elements; nullptr if there is
 /// none of that name and type.

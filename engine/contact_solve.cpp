@@ -18,11 +18,41 @@ namespace rubsim {
 
 namespace {
 
-std::string describe(const Data& data, const SolveStats& s) {
+// When the problem's free motion b is not finite the solver is not at fault: the smooth forces
+// of this step are. Names the force element whose generalised force is not finite, else the
+// largest one (only on the failure path: allocates).
+std::string diagnose_free_motion(const Model& model, const Data& data) {
+  if (data.problem.b.allFinite()) return "";
+  std::ostringstream out;
+  out << "; the free motion b is not finite, so the smooth forces of this step are (not the "
+         "contact solver): ";
+  std::string largest;
+  double largest_norm = -1.0;
+  for (const auto& element : model.force_elements) {
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(model.nu);
+    element->add_h(model, data, h);
+    if (!h.allFinite()) {
+      out << "force element '" << element->name() << "' gives a non-finite force";
+      return out.str();
+    }
+    const double n = h.lpNorm<Eigen::Infinity>();
+    if (n > largest_norm) {
+      largest_norm = n;
+      largest = element->name();
+    }
+  }
+  out << "every force element is finite, the largest generalised force is " << largest_norm
+      << " from '" << largest << "'; |u|_max = " << data.u.lpNorm<Eigen::Infinity>()
+      << " (an explicit force too stiff for dt, or a state already blown up)";
+  return out.str();
+}
+
+std::string describe(const Model& model, const Data& data, const SolveStats& s) {
   std::ostringstream out;
   out << "contact solver " << to_string(s.status) << " at t = " << data.t << " s after "
       << s.iterations << " iterations: residual " << s.residual << ", last change " << s.change
-      << ", active contacts " << data.step_stats.active_contacts;
+      << ", active contacts " << data.step_stats.active_contacts
+      << diagnose_free_motion(model, data);
   return out.str();
 }
 
@@ -77,11 +107,11 @@ void solve_contacts(const Model& model, Data& data) {
       // read_fclib_problem (allocates; only on failing steps).
       char name[32];
       std::snprintf(name, sizeof(name), "step%06ld.hdf5", run.steps + 1);
-      write_fclib_local(o.dump_unconverged + name, data.problem, describe(data, st.solve));
+      write_fclib_local(o.dump_unconverged + name, data.problem, describe(model, data, st.solve));
       ++run.dumps;
     }
     if (o.policy == NonConvergencePolicy::kStop || st.solve.status == SolveStatus::kDiverged)
-      throw SolverError(describe(data, st.solve));
+      throw SolverError(describe(model, data, st.solve));
   }
 }
 

@@ -25,9 +25,14 @@ ControlledRubScenario add_controlled_rub_scenario(ModelBuilder& b, RubScenarioSp
   rig.ring_frame = c.bearing.ring_frame;
   rig.ring_radius = rig.disk_radius + rig_options.clearance;
   const int disk = node_frame(rig.handle, rig.nodes.auxiliary_bearing_disk);
-  rig.contact = add_ring_contact(b, "rub", disk, rig.ring_frame, rig.disk_radius, rig.ring_radius,
-                                 rig_options.friction, rig_options.mu, rig_options.e);
-  rig.contacts = {rig.contact};
+  if (rig_options.edge_planes)
+    throw std::invalid_argument("controlled rub scenario '" + spec.name +
+                                "': edge_planes is not available on the active bearing's ring "
+                                "(the mid-plane contact only)");
+  rig.contacts.clear();
+  rig.hunt_crossley.clear();
+  add_rub_contact(b, rig_options, "rub", disk, rig.ring_frame, rig);  // the rig's law, either kind
+  rig.contact = rig.contacts.empty() ? -1 : rig.contacts.front();
 
   // Sensors in the order of control::CascadeInput.
   const SensorOptions& so = o.sensors;

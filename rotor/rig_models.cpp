@@ -215,17 +215,7 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
                           node_frame(r.handle, r.edge_nodes[k]), ring_frame});
       }
     }
-    for (const Plane& p : planes) {
-      if (o.contact_law == RubContactLaw::kSetValued) {
-        r.contacts.push_back(add_ring_contact(b, p.name, p.disk_frame, p.ring_frame, r.disk_radius,
-                                              r.ring_radius, o.friction, o.mu, o.e));
-      } else {
-        r.hunt_crossley.push_back(add_hunt_crossley_contact(
-            b, p.name, ContactKind::kCircleInCircle, p.disk_frame, p.ring_frame,
-            Eigen::Vector2d(r.disk_radius, r.ring_radius), Eigen::Vector3d::UnitY(), o.c_c,
-            o.alpha, o.mu, o.v_eps));
-      }
-    }
+    for (const Plane& p : planes) add_rub_contact(b, o, p.name, p.disk_frame, p.ring_frame, r);
     if (!r.contacts.empty()) r.contact = r.contacts.front();
   }
   // The magnetic-bearing exciter (U3) and a sudden unbalance (U1, U2) at the big disk.
@@ -238,6 +228,28 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
   b.set_description("rig rotor (rotor/rig_models.h): shaft " +
                     std::to_string(rig.shaft_diameter * 1e3) + " mm");
   return r;
+}
+
+void add_rub_contact(ModelBuilder& b, const RigModelOptions& o, const std::string& name,
+                     int disk_frame, int ring_frame, RigModel& r) {
+  if (o.contact_law == RubContactLaw::kSetValued) {
+    r.contacts.push_back(add_ring_contact(b, name, disk_frame, ring_frame, r.disk_radius,
+                                          r.ring_radius, o.friction, o.mu, o.e));
+    return;
+  }
+  HuntCrossleyParameters hc;
+  hc.name = name;
+  hc.kind = ContactKind::kCircleInCircle;
+  hc.frame1 = disk_frame;
+  hc.frame2 = ring_frame;
+  hc.radius1 = r.disk_radius;
+  hc.radius2 = r.ring_radius;
+  hc.c_c = o.c_c;
+  hc.alpha = o.alpha;
+  hc.mu = o.mu;
+  hc.v_eps = o.v_eps;
+  hc.slip = o.friction_slip;
+  r.hunt_crossley.push_back(add_hunt_crossley_contact(b, std::move(hc)));
 }
 
 RigModel rig_model(const RigData& rig, const RigModelOptions& options) {

@@ -99,6 +99,9 @@ struct RigModelOptions {
   double c_c = 1e10;     ///< Hunt-Crossley stiffness [N/m^(3/2)]
   double alpha = 0.0;    ///< Hunt-Crossley damping [s/m]
   double v_eps = 1e-3;   ///< smoothed-Coulomb slip velocity [m/s]
+  /// Hunt-Crossley only: the slip the friction acts on, (H3) of the contact points (default) or
+  /// [T 2.75]'s rotation-only slip (H3a) of its SIMULINK model (contacts/regularised.h)
+  FrictionSlip friction_slip = FrictionSlip::kContactPoints;
   /// [T 5.4] edge planes: besides the mid-plane, the auxiliary-bearing disk meets the ring in its
   /// two edge planes z_d -+ w/2 (w: disk thickness), so that a tilted disk touches first with the
   /// edge that leans out. The shaft inside the disk's hub (z_d - w/2 .. z_d + w/2) becomes two
@@ -140,6 +143,12 @@ struct RigModel {
 /// the drive-end bearing node to the motor, which follows Omega(t) exactly (an ideal speed loop).
 /// Throws std::invalid_argument naming the quantity.
 RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& options);
+
+/// One rub contact `name` between the disk frame and the ring frame of `r` (radii
+/// r.disk_radius, r.ring_radius) with the law of `o`: set-valued (friction, mu, e; added to
+/// r.contacts) or Hunt-Crossley (c_c, alpha, mu, v_eps, friction_slip; added to r.hunt_crossley).
+void add_rub_contact(ModelBuilder& b, const RigModelOptions& o, const std::string& name,
+                     int disk_frame, int ring_frame, RigModel& r);
 
 /// add_rig and build(). Throws std::invalid_argument / ModelError naming the quantity.
 RigModel rig_model(const RigData& rig, const RigModelOptions& options);

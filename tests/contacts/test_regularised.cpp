@@ -2,7 +2,8 @@
 // dropped on a plane restitutes close to the e that Hunt & Crossley's alpha = (1 - e) / v_in
 // promises; a resting ball sinks in by (m g / c_c)^(2/3); the smoothed Coulomb force is mu F_N
 // while sliding and proportional to the slip below v_eps; the friction moments of the ring contact
-// come out of the lever arms [T 2.78]; set-valued and regularised laws agree on a disk pressed
+// come out of the lever arms [T 2.78]; [T 2.75]'s rotation-only slip (H3a) ignores the centre's
+// motion (a rolling disk is braked); set-valued and regularised laws agree on a disk pressed
 // into a ring.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -267,6 +268,52 @@ TEST_CASE("Hunt-Crossley ring contact: friction moments from the lever arms [T 2
   const Eigen::VectorXd h0 = h_of(100.0, 100.0 * R_d / R_r);
   CHECK(std::abs(h0(1)) <= tol::kRegularisedLaw * F_N);
   CHECK(std::abs(h0(5)) <= tol::kRegularisedLaw * F_N * R_r);
+}
+
+TEST_CASE("Hunt-Crossley ring contact: [T 2.75]'s rotation-only slip (H3a) ignores the centre",
+          "[contacts][regularised]") {
+  // Disk pressed 1e-5 m into a ring at rest at the +x wall; contact point p = c + R_d e_x, so
+  // its material velocity is v_c + omega_d R_d e_y. (H3) sees all of it, (H3a) only the spin.
+  const double R_d = 0.05, R_r = 0.051, c_c = 1e9, mu = 0.2, v_eps = 1e-3, delta = 1e-5;
+  const double F_N = c_c * std::pow(delta, 1.5);
+  auto h_of = [&](FrictionSlip slip, double v_y, double omega_d) {
+    ModelBuilder b;
+    b.add_planar_body("disk", 1.0, 1e-3, {R_r - R_d + delta, 0.0, 0.0}, {0.0, v_y, omega_d});
+    b.add_planar_body("ring", 5.0, 1e-2, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0});
+    HuntCrossleyParameters p;
+    p.name = "rub";
+    p.kind = ContactKind::kCircleInCircle;
+    p.frame1 = b.find_frame("disk");
+    p.frame2 = b.find_frame("ring");
+    p.radius1 = R_d;
+    p.radius2 = R_r;
+    p.c_c = c_c;
+    p.mu = mu;
+    p.v_eps = v_eps;
+    p.slip = slip;
+    add_hunt_crossley_contact(b, std::move(p));
+    const Model model = b.build();
+    Data data = make_data(model);
+    evaluate_frames(model, data);
+    compute_h(model, data);
+    return Eigen::VectorXd(data.h);
+  };
+  const FrictionSlip points = FrictionSlip::kContactPoints, spin = FrictionSlip::kSpin;
+  // Spin only, centre at rest: both slips are R_d omega_d e_y, the same forces.
+  CHECK((h_of(spin, 0.0, 100.0) - h_of(points, 0.0, 100.0)).norm() <= tol::kRegularisedLaw * F_N);
+  // Centre sliding along the wall, no spin: (H3) brakes it with mu F_N, (H3a) has no slip.
+  CHECK(h_of(points, 0.5, 0.0)(1) == Approx(-mu * F_N).epsilon(tol::kRegularisedLaw));
+  CHECK(std::abs(h_of(spin, 0.5, 0.0)(1)) <= tol::kRegularisedLaw * F_N);
+  // Rolling on the wall (v_c = -omega_d R_d e_y, the contact point at rest): no friction under
+  // (H3); under (H3a) the full mu F_N against the spin, on the disk and on the ring.
+  const double omega = 100.0;
+  const Eigen::VectorXd rolling_points = h_of(points, -omega * R_d, omega);
+  const Eigen::VectorXd rolling_spin = h_of(spin, -omega * R_d, omega);
+  CHECK(std::abs(rolling_points(1)) <= tol::kRegularisedLaw * F_N);
+  CHECK(rolling_spin(1) == Approx(-mu * F_N).epsilon(tol::kRegularisedLaw));
+  CHECK(rolling_spin(2) == Approx(-R_d * mu * F_N).epsilon(tol::kRegularisedLaw));
+  CHECK(rolling_spin(4) == Approx(mu * F_N).epsilon(tol::kRegularisedLaw));
+  CHECK(rolling_spin(0) == Approx(-F_N).epsilon(tol::kRegularisedLaw));  // the normal force alike
 }
 
 TEST_CASE("set-valued and regularised contact agree: disk pressed into a ring by a constant force",

@@ -1,5 +1,7 @@
 // Model building: layout, and bad input gives one clear error naming the element and quantity.
 #include <catch2/catch.hpp>
+#include <limits>
+#include <memory>
 
 #include "contacts/fclib_io.h"
 #include "engine/data.h"
@@ -104,6 +106,45 @@ TEST_CASE("non-convergence is a reported status, the stop policy throws with sta
     REQUIRE_THROWS_WITH([&] { for (int k = 0; k < 10; ++k) step(model, data); }(),
                         Contains("iterations") && Contains("residual"));
   }
+}
+
+namespace {
+// A force that becomes not-a-number from t_bad on, as an explicit force blown up by a too stiff
+// law would: the solve that follows cannot converge, and the report must name this element.
+class FailingForce : public ForceElement {
+ public:
+  explicit FailingForce(double t_bad) : t_bad_(t_bad) {}
+  std::string name() const override { return "failing force"; }
+  void add_h(const Model&, const Data& data, Eigen::VectorXd& h) const override {
+    if (data.t >= t_bad_) h(0) += std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
+  double t_bad_;
+};
+}  // namespace
+
+TEST_CASE("a solve on a non-finite free motion names the force element, not the solver",
+          "[engine][policy]") {
+  Options o;
+  o.dt = 1e-3;
+  ModelBuilder b;
+  b.options() = o;
+  b.set_gravity({0.0, -test::kG, 0.0});
+  const int bob = b.add_planar_body("bob", 1.0, 0.01, {0.0, -1.0, 0.0});
+  Joint j;
+  j.name = "pivot";
+  j.kind = JointKind::kRevolutePlanar;
+  j.frame1 = b.add_frame("bob-pivot", bob, {0.0, 1.0, 0.0});
+  j.frame2 = b.add_frame("ground", -1, Eigen::Vector3d::Zero());
+  b.add_joint(j);
+  b.add_force_element(std::make_shared<FailingForce>(0.005));
+  const Model model = b.build();
+  Data data = make_data(model);
+  REQUIRE_THROWS_WITH([&] { for (int k = 0; k < 10; ++k) step(model, data); }(),
+                      Contains("free motion b is not finite") &&
+                          Contains("force element 'failing force' gives a non-finite force"));
+  CHECK(data.t < 0.0075);  // stopped at the step where the force went bad
 }
 
 TEST_CASE("retry policy: a step the prox solver leaves unconverged is finished by Newton",

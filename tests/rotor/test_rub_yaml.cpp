@@ -16,8 +16,8 @@
 #include <string>
 
 #include "app/rotor_scenario.h"
-#include "controller/cascade.h"
 #include "app/scenario.h"
+#include "contacts/regularised.h"
 #include "controller/cascade.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
@@ -389,6 +389,48 @@ rub_scenario:
   CHECK_THROWS_WITH(
       parse_scenario(replaced(good, "law: feedback-linearisation", "law: pid"), "bad.yaml"),
       Contains("disturbance_feedforward") && Contains("feedback linearisation"));
+}
+
+TEST_CASE("rub yaml: the active bearing's ring takes the scenario's contact law",
+          "[rotor][rub][yaml][errors]") {
+  // Before session 7 the controlled scenario built a set-valued rub whatever `contact: law` said.
+  const std::string hc = R"(options: {dt: 1.0e-5, t_end: 0.01}
+rub_scenario:
+  rig: 12mm
+  speed: {unit: rpm, kind: constant, a: 500}
+  ring: {clearance: 0.3e-3}
+  contact: {law: hunt-crossley, friction: planar, mu: 0.3, c_c: 2.0e9, alpha: 0.5, v_eps: 2.0e-3,
+            slip: spin}
+  active_bearing: {law: feedback-linearisation}
+)";
+  const Model m = parse_scenario(hc, "hc.yaml");
+  for (const Contact& c : m.contacts) CHECK(c.name != "rub");  // no set-valued rub beside it
+  const HuntCrossleyContact* rub = find_hunt_crossley_contact(m, "rub");
+  REQUIRE(rub != nullptr);
+  const HuntCrossleyParameters& p = rub->parameters();
+  CHECK(p.c_c == 2.0e9);
+  CHECK(p.alpha == 0.5);
+  CHECK(p.mu == 0.3);
+  CHECK(p.v_eps == 2.0e-3);
+  CHECK(p.slip == FrictionSlip::kSpin);
+  const int ring_body = m.frames[static_cast<size_t>(p.frame2)].body;
+  REQUIRE(ring_body >= 0);
+  CHECK(m.bodies[static_cast<size_t>(ring_body)].name == "active_bearing/ring");
+  // (H3) by default
+  const Model points = parse_scenario(replaced(hc, "\n            slip: spin}", "}"), "hc.yaml");
+  CHECK(find_hunt_crossley_contact(points, "rub")->parameters().slip ==
+        FrictionSlip::kContactPoints);
+  CHECK_THROWS_WITH(parse_scenario(replaced(hc, "slip: spin", "slip: whirl"), "hc.yaml"),
+                    Contains("slip") && Contains("contact-points, spin"));
+  CHECK_THROWS_WITH(
+      parse_scenario(replaced(hc, "contact: {law: hunt-crossley, friction: planar, mu: 0.3, c_c: "
+                                  "2.0e9, alpha: 0.5, v_eps: 2.0e-3,\n            slip: spin}",
+                              "contact: {law: set-valued, mu: 0.3, slip: spin}"),
+                     "hc.yaml"),
+      Contains("unknown key 'slip'"));
+  CHECK_THROWS_WITH(parse_scenario(replaced(hc, "slip: spin}", "slip: spin, edge_planes: true}"),
+                                   "hc.yaml"),
+                    Contains("edge_planes") && Contains("active bearing"));
 }
 
 TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
