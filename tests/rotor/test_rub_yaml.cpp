@@ -433,6 +433,50 @@ rub_scenario:
                     Contains("edge_planes") && Contains("active bearing"));
 }
 
+TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settles at the "
+          "set-valued force", "[rotor][rub][yaml][controlled]") {
+  // examples/rig12_500rpm_controlled.yaml as it is (Signorini-Coulomb, dt 1e-4) and with the
+  // thesis' SIMULINK contact [T 2.74-2.77]: Hunt-Crossley c_c = 1e10 N/m^1.5, alpha = 5 s/m, at
+  // dt 1e-5, friction on (H3) or on [T 2.75]'s rotation-only slip (H3a). Two contact laws, one
+  // steady state: synchronous full annular rub held by the cascade at f_perm plus its yield,
+  // the same mean force (18.55 N set-valued, 18.37 N Hunt-Crossley: the contact's compliance),
+  // and (H3) = (H3a) there, as the synchronous whirl leaves only the spin in the slip.
+  const std::string path = kExamples + "rig12_500rpm_controlled.yaml";
+  auto last_revolution = [&](const std::string& text) {
+    const Model model = parse_scenario(text, path);
+    RunRubAnalysis rub(model);
+    REQUIRE(rub.active());
+    Data data = make_data(model);
+    RunOptions run;
+    run.observer = rub.observer();
+    simulate(model, data, run);
+    rub.finish("");
+    REQUIRE(!rub.classification().revolutions.empty());
+    return rub.classification().revolutions.back();
+  };
+  const std::string set_valued = slurp(path);
+  auto hunt_crossley = [&](const std::string& slip) {
+    return replaced(replaced(replaced(set_valued, "    law: set-valued\n", "    law: hunt-crossley\n"),
+                             "    e: 0.0\n",
+                             "    c_c: 1.0e10\n    alpha: 5.0\n    slip: " + slip + "\n"),
+                    "dt: 1.0e-4", "dt: 1.0e-5");
+  };
+  const rotor::RevolutionStats sv = last_revolution(set_valued);
+  const rotor::RevolutionStats spin = last_revolution(hunt_crossley("spin"));
+  const rotor::RevolutionStats points = last_revolution(hunt_crossley("contact-points"));
+  INFO("last revolution mean force: set-valued " << sv.mean_force << " N, Hunt-Crossley (H3a) "
+                                                 << spin.mean_force << " N, (H3) "
+                                                 << points.mean_force << " N");
+  for (const rotor::RevolutionStats* r : {&sv, &spin, &points}) {
+    CHECK(r->state == rotor::RubState::kFullAnnularRub);
+    CHECK(r->contact_fraction == 1.0);
+    CHECK(r->whirl_ratio == Approx(1.0).margin(0.01));
+  }
+  CHECK(spin.mean_force == Approx(sv.mean_force).epsilon(0.03));
+  CHECK(spin.peak_force == Approx(sv.peak_force).epsilon(0.03));
+  CHECK(points.mean_force == Approx(spin.mean_force).epsilon(1e-3));
+}
+
 TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
           "[rotor][rub][yaml][controlled]") {
   // examples/rig40_2233rpm_controlled.yaml as it is (1.6 s): the cascade on the orbit's 1x
