@@ -30,8 +30,9 @@
 // contact points, so v_eps = 1/n_c when n_c is read per unit slip velocity [s/m] (and
 // v_eps ~ R_d / n_c for the thesis' angular n_c [s/rad]). The slip of (H3) also contains the whirl
 // velocity of the rotor centre, which [T 2.75] neglects (FrictionSlip::kSpin, (H3a)); it lets
-// the rotor roll (zero slip), which (H3a) excludes. Both drive the 12 mm rig's backward whirl. Hunt & Crossley relate alpha to the coefficient of restitution e at the impact
-// velocity v_in by alpha = (1 - e) / v_in (with the 3/2 of (H2)); the relation holds for e near 1
+// the rotor roll (zero slip), which (H3a) excludes. Both drive the 12 mm rig's backward whirl.
+// Hunt & Crossley relate alpha to the coefficient of restitution e at the impact velocity v_in by
+// alpha = (1 - e) / v_in (with the 3/2 of (H2)); the relation holds for e near 1
 // (tests/contacts/test_regularised.cpp measures the actual restitution).
 //
 // Time integration: the force is explicit in h and stiff; the step must resolve the contact

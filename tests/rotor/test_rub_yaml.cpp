@@ -456,10 +456,10 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
   };
   const std::string set_valued = slurp(path);
   auto hunt_crossley = [&](const std::string& slip) {
-    return replaced(replaced(replaced(set_valued, "    law: set-valued\n", "    law: hunt-crossley\n"),
-                             "    e: 0.0\n",
-                             "    c_c: 1.0e10\n    alpha: 5.0\n    slip: " + slip + "\n"),
-                    "dt: 1.0e-4", "dt: 1.0e-5");
+    std::string text = replaced(set_valued, "    law: set-valued\n", "    law: hunt-crossley\n");
+    text = replaced(text, "    e: 0.0\n",
+                    "    c_c: 1.0e10\n    alpha: 5.0\n    slip: " + slip + "\n");
+    return replaced(text, "dt: 1.0e-4", "dt: 1.0e-5");
   };
   const rotor::RevolutionStats sv = last_revolution(set_valued);
   const rotor::RevolutionStats spin = last_revolution(hunt_crossley("spin"));
