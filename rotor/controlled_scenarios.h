@@ -15,6 +15,9 @@
 // The controller's plant model is bearing_model() of the same linkage parameters (optionally
 // perturbed), so plant and controller cannot silently disagree.
 //
+// The rub contact (mid-plane) takes the scenario's law, set-valued or Hunt-Crossley
+// (rig_models.h add_rub_contact); edge planes are refused (std::invalid_argument).
+//
 // `hold_concentric` replaces the cascade's activation and trajectory by a zero ring target: the
 // ring "without control" of [T 4.1], held concentric by the actuators' stiff position loop.
 #pragma once
