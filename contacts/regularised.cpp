@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -104,6 +105,40 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
     fail(w + ": friction coefficient mu must be >= 0, got " + num(p_.mu));
   if (!(p_.v_eps > 0.0) || !std::isfinite(p_.v_eps))
     fail(w + ": sat width v_eps must be > 0 m/s, got " + num(p_.v_eps) + " m/s");
+  // (H6) the contour's size
+  switch (p_.kind) {
+    case ContactKind::kCircleInCircle:
+      penetration_limit_ = p_.radius1;
+      break;
+    case ContactKind::kSphereSphere:
+      penetration_limit_ = std::max(p_.radius1, p_.radius2);
+      break;
+    case ContactKind::kSpherePlane:
+      penetration_limit_ = p_.radius1;
+      break;
+  }
+  if (!(penetration_limit_ > 0.0)) penetration_limit_ = std::numeric_limits<double>::infinity();
+}
+
+// (H6) A contour pressed deeper than its own size (the disk's or the larger sphere's radius; no
+// limit for a point contact) is no contact any more but a run that has blown up: the explicit, stiff
+// force too stiff for dt (omega_c dt << 1 fails), or a law without a bound on the whirl it
+// drives. Stops the run instead of letting it go on to 1e200 (only on the failure path:
+// allocates).
+void HuntCrossleyContact::fail_penetration(const Model& model, const Data& data,
+                                           const HuntCrossleyState& s) const {
+  throw SolverError(who(p_) + ": penetration " + num(s.delta) + " m at t = " + num(data.t) +
+                    " s exceeds " + num(penetration_limit_) +
+                    " m (the contour's size), F_N = " + num(s.F_N) +
+                    " N: the run has blown up. Either the explicit Hunt-Crossley force is too "
+                    "stiff for the step (it needs omega_c dt << 1, omega_c^2 = 1.5 c_c "
+                    "delta^(1/2) / m; dt = " +
+                    num(model.options.dt) + " s, c_c = " + num(p_.c_c) +
+                    " N/m^1.5: a smaller dt or c_c, or the set-valued law), or the motion it "
+                    "drives has no bound" +
+                    (p_.slip == FrictionSlip::kSpin
+                         ? " (the rotation-only slip (H3a) drives a whirl that no rolling limits)"
+                         : ""));
 }
 
 std::vector<std::string> HuntCrossleyContact::output_labels() const {
@@ -154,6 +189,7 @@ HuntCrossleyState HuntCrossleyContact::state(const Model& model, const Data& dat
 void HuntCrossleyContact::add_h(const Model& model, const Data& data, Eigen::VectorXd& h) const {
   const HuntCrossleyState s = state(model, data);
   if (!s.closed) return;
+  if (s.delta > penetration_limit_) fail_penetration(model, data, s);
   const FrameState& F1 = data.frames[static_cast<size_t>(p_.frame1)];
   const FrameState& F2 = data.frames[static_cast<size_t>(p_.frame2)];
   const Eigen::Vector3d F = s.F_N * s.n + s.F_T;  // (H5) on contour 1

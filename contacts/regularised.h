@@ -24,6 +24,9 @@
 //        as the frame wrench (F, (p - r_F) x F), so the friction moment about the ring centre
 //        (d_F / 2) |F_T| sat(...) [T 2.78] and the drive-torque demand on the rotor come out of
 //        the lever arms p - r_F.
+//   (H6) delta > R (the disk's or the larger sphere's radius; none for a point contact) is a
+//        blown-up run, not a contact: add_h throws SolverError naming the contact, delta, F_N,
+//        dt and c_c
 //
 // Notes on the thesis' form. [T 2.77] writes the sat on n_c omega_rel with the relative angular
 // velocity omega_rel = Omega - omega_AuxB [rad/s]; here the sat acts on the slip velocity at the
@@ -96,7 +99,8 @@ struct HuntCrossleyState {
 void hunt_crossley_law(double c_c, double alpha, double mu, double v_eps, double g_N, double gd_N,
                        const Eigen::Vector3d& gd_T, HuntCrossleyState& state);
 
-/// Hunt-Crossley contact with smoothed Coulomb friction as a ForceElement (H1)-(H5).
+/// Hunt-Crossley contact with smoothed Coulomb friction as a ForceElement (H1)-(H5). add_h throws
+/// SolverError (H6) when the penetration exceeds the contour's size (a blown-up run).
 class HuntCrossleyContact : public ForceElement {
  public:
   /// Validates the parameters; throws ModelError naming the element and the quantity.
@@ -127,7 +131,10 @@ class HuntCrossleyContact : public ForceElement {
 
  private:
   void check_frames(const Model& model) const;
+  [[noreturn]] void fail_penetration(const Model& model, const Data& data,
+                                     const HuntCrossleyState& s) const;
   HuntCrossleyParameters p_;
+  double penetration_limit_ = 0.0;  ///< (H6) [m]; infinite for a point contact
 };
 
 /// Builds a HuntCrossleyContact and adds it to the builder's force elements. `radii` =

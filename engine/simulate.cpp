@@ -36,6 +36,20 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
   auto last_progress = start;
   for (long k = 1; k <= n_steps; ++k) {
     step(model, data);
+    Eigen::Index fastest = 0;
+    const double u_max = data.u.size() > 0 ? data.u.cwiseAbs().maxCoeff(&fastest) : 0.0;
+    if (u_max > kDivergedSpeed) {  // finite, but no physical motion: a blown-up run
+      std::string body = "?";
+      for (const Body& b : model.bodies)
+        if (fastest >= b.u_offset && fastest < b.u_offset + b.nu) body = b.name;
+      std::ostringstream msg;
+      msg << "the state diverged at t = " << data.t << " s (step " << k << "): |u| = " << u_max
+          << " (generalised m/s or rad/s) at velocity " << fastest << " of body '" << body
+          << "', above " << kDivergedSpeed << "; an explicit force too stiff for dt = " << o.dt
+          << " s, or a model without a bound on its motion";
+      if (output) output->flush();
+      throw std::runtime_error(msg.str());
+    }
     if (!data.u.allFinite() || !data.q.allFinite()) {
       std::ostringstream msg;
       msg << "state became non-finite at t = " << data.t << " s (step " << k

@@ -36,7 +36,11 @@ struct RunSummary {
 
 /// Runs the model from data's state to model.options.t_end. Throws SolverError (kStop policy),
 /// std::runtime_error for output trouble, and a std::runtime_error naming the time if the state
-/// becomes non-finite.
+/// becomes non-finite or a speed exceeds kDivergedSpeed (naming the body).
+/// A generalised speed above this [m/s or rad/s] is no motion but a blown-up run: simulate stops
+/// with the time, the body and the value (as for a non-finite state).
+inline constexpr double kDivergedSpeed = 1e12;
+
 RunSummary simulate(const Model& model, Data& data, const RunOptions& options);
 
 /// The closing summary as a few human-readable lines.

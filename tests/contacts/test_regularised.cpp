@@ -21,6 +21,7 @@
 #include "tests/support/tolerances.h"
 
 using namespace rubsim;
+using Catch::Matchers::Contains;
 
 namespace {
 
@@ -151,6 +152,26 @@ TEST_CASE("Hunt-Crossley element: parameters are validated with the element's na
   add_hunt_crossley_contact(b, "rub", K, f_disk, 7, {0.05, 0.051}, n, 1e9, 0.1, 0.1, 1e-3);
   REQUIRE_THROWS_WITH(b.build(), Catch::Matchers::Contains("rub") &&
                                      Catch::Matchers::Contains("frame index 7"));
+}
+
+TEST_CASE("Hunt-Crossley (H6): a contour pressed deeper than its size stops the run",
+          "[contacts][regularised][errors]") {
+  // A ball of radius 0.1 m at 10 m/s into a plane of c_c = 100 N/m^1.5: the force cannot stop
+  // it before it is through (0.5 m v^2 = 50 J against c_c delta^2.5 / 2.5 = 0.8 J at 0.1 m).
+  // The run must stop with the element's name, not carry on to 1e200.
+  const Model model =
+      test::hc_ball(1.0, 0.1, 0.0, 0.0, -10.0, 0.0, 100.0, 0.0, 0.0, 1e-3, midpoint(1e-4));
+  Data data = make_data(model);
+  REQUIRE_THROWS_WITH([&] { for (int k = 0; k < 1000; ++k) step(model, data); }(),
+                      Contains("contact 'ball-plane'") && Contains("exceeds 0.1 m") &&
+                          Contains("blown up") && Contains("dt = 0.0001 s"));
+  CHECK(data.t == Approx(0.01).margin(2e-4));  // through at 0.1 m / 10 m/s
+  // A point contact (radius 0) has no size: no limit.
+  const Model point = test::hc_point_block(1.0, 0.0, 0.0, -10.0, 0.0, 100.0, 0.0, 0.0, 1e-3,
+                                           midpoint(1e-4));
+  Data dp = make_data(point);
+  for (int k = 0; k < 1000; ++k) step(point, dp);
+  CHECK(dp.q(1) < -0.5);
 }
 
 TEST_CASE("Hunt-Crossley ball drop: restitution close to e for alpha = (1 - e) / v_in",

@@ -1,11 +1,13 @@
 // Model building: layout, and bad input gives one clear error naming the element and quantity.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <limits>
 #include <memory>
 
 #include "contacts/fclib_io.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
+#include "engine/simulate.h"
 #include "engine/step.h"
 #include "tests/support/models.h"
 
@@ -145,6 +147,30 @@ TEST_CASE("a solve on a non-finite free motion names the force element, not the 
                       Contains("free motion b is not finite") &&
                           Contains("force element 'failing force' gives a non-finite force"));
   CHECK(data.t < 0.0075);  // stopped at the step where the force went bad
+}
+
+TEST_CASE("simulate stops a diverging run with the time and the body", "[engine][policy]") {
+  // A body under a force that grows without bound (e^(t / 1 ms)): finite numbers all the way,
+  // but no motion; the run must stop once a speed passes kDivergedSpeed, not write 1e200.
+  ModelBuilder b;
+  b.options().dt = 1e-4;
+  b.options().t_end = 1.0;
+  const int body = b.add_planar_body("runaway", 1.0, 0.01, Eigen::Vector3d::Zero());
+  (void)body;
+  class Growing : public ForceElement {
+   public:
+    std::string name() const override { return "growing"; }
+    void add_h(const Model&, const Data& data, Eigen::VectorXd& h) const override {
+      h(0) += std::exp(data.t / 1e-3);
+    }
+  };
+  b.add_force_element(std::make_shared<Growing>());
+  const Model model = b.build();
+  Data data = make_data(model);
+  REQUIRE_THROWS_WITH(simulate(model, data, RunOptions{}),
+                      Contains("the state diverged") && Contains("body 'runaway'"));
+  // e^(t / 1 ms) 1 ms = 1e12 m/s at t = ln(1e15) ms = 34.5 ms
+  CHECK(data.t == Approx(0.0345).margin(1e-3));
 }
 
 TEST_CASE("retry policy: a step the prox solver leaves unconverged is finished by Newton",
