@@ -37,6 +37,7 @@ rub_scenario:
     orbit_filter_sections: 2
     r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
     r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
+    A: 5.0e-3              # approach speed v_pmax [T 2.102] [m/s] (the default; rig40_resonance_catch.sweep.yaml varies it)
     f_perm: 20             # target contact force [T 2.103] [N]
     displacement_noise: 0  # eddy-current probes [m] (0: ideal sensors)
     force_noise: 0         # load washers [N]

@@ -36,4 +36,6 @@ rub_scenario:
     law: feedback-linearisation   # poles -270 +- 50j [T Table 2.4]
     T_c: 2.0e-4            # 5 kHz [T 3.4]
     r_limit: 0.29e-3       # activation [T 2.5] [m]: above the pre-load 3x orbit
+    r_release: 0.1e-3      # release below this [m] (the default; rig40_runup_release.sweep.yaml varies it)
+    t_release: 2.0e-3      # ... for this long [s] (the default)
     f_perm: 20             # target contact force [T 2.103] [N]
