@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 #include <thread>
@@ -104,6 +105,28 @@ TEST_CASE("sweep file: grid and zip cases, ranges, targets with scale and power"
   CHECK(z.output == "zip_sweep");   // default: <sweep name>_sweep in the current folder
   CHECK(z.quantities.size() == 3);  // without `rub`: steps, non-converged steps, penetration
   CHECK(parse_sweep(zip, dir + "/map.sweep.yaml").output == "map_sweep");
+}
+
+TEST_CASE("sweep file: every study in examples/studies reads and builds each of its cases",
+          "[app][sweep]") {
+  // The studies not run in CI would otherwise rot unseen when a key or a base scenario changes.
+  const std::filesystem::path studies = std::filesystem::path(RUBSIM_SOURCE_DIR) / "examples" /
+                                        "studies";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(studies)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 11 || name.compare(name.size() - 11, 11, ".sweep.yaml") != 0) continue;
+    ++files;
+    INFO(name);
+    const SweepSpec spec = read_sweep(entry.path().string(), "unused_output");
+    const std::vector<SweepCase> cases = sweep_cases(spec);
+    REQUIRE(!cases.empty());
+    for (const SweepCase& c : cases) {
+      INFO("case " << c.index << ": " << c.label);
+      CHECK_NOTHROW(parse_scenario(c.scenario, spec.base_path));
+    }
+  }
+  CHECK(files >= 7);
 }
 
 TEST_CASE("sweep file: errors name the file, line and column, the parameter and the key",
