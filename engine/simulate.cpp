@@ -109,7 +109,7 @@ std::string format_summary(const RunSummary& s) {
       << "non-converged steps:   " << s.nonconverged_steps << " (position corrections: "
       << s.nonconverged_corrections << ")\n"
       << "factorisations:        " << s.factorisations << "\n"
-      << "largest penetration:   " << s.max_penetration << " m\n"
+      << "largest penetration:   " << s.max_penetration << " m (set-valued contacts)\n"
       << "largest joint drift:   " << s.max_joint_violation << "\n"
       << "output rows:           " << s.output_rows << "\n";
   return out.str();
