@@ -18,16 +18,19 @@
 # catch), and the ring wall may push the 1x down to r_release = 0.01 mm. Measured (dt 2e-5,
 # --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)); in
 # contact the actuator loop is the compliant one of (C9a) (contact_poles: real poles -10 and
-# -600 1/s, a soft, damped ring): 1 activation at 1.015 s, synchronous full annular rub in 18 of
-# 21 revolutions, permanent contact over the last 0.3 s at 25-305 N (mean 145 N; the last
-# revolution 305 N peak against the twin's 464 N), the catch 1562 N (la_N averaged over each
+# -1000 1/s, a soft, damped ring): 1 activation at 1.015 s, synchronous full annular rub in 18 of
+# 21 revolutions, permanent contact over the last 0.3 s at 43-295 N (mean 152 N; the last
+# revolution 295 N peak against the twin's 464 N), the catch 1562 N (la_N averaged over each
 # 2e-4 s output row, (S11a); 0.95-2.0 kN over 2225-2241 rpm), the mean after 1 s 136 N against
-# 126 N (+8 %: the ring has to follow the rotor's 3x ripple of +-0.074 mm, +-92-113 N of its
-# inertia, docs/validation.md; [T] 20-120 N, -80 %), the
-# deflection 0.147 mm mean over the last 0.3 s, 0.217 mm at most after the catch ([T]: below
-# 0.16 mm). The same at dt 1e-5. Not robust in the exciter's phase (here 0): at 1.0, 1.5, 3.0,
-# 3.5, 5.0 and 5.5 rad the run ends in partial rub (docs/validation.md). With the stiff loop of [T Table 2.4] in contact as well the
-# rub stays partial (contact 47 % of the last revolution, -44 % mean); docs/controller.md
+# the twin's 121 N (+13 %: the ring has to follow the rotor's 3x ripple of +-0.074 mm, +-92-113 N
+# of its inertia, docs/validation.md; [T] 20-120 N, -80 %), the deflection 0.143 mm mean over the
+# last 0.3 s, 0.201 mm at most after 1.1 s ([T]: below 0.16 mm). The same at dt 1e-5 (the last
+# revolution 294.5 against 294.8 N). Robust in the exciter's phase and the speed: synchronous
+# full annular rub at the end, 18-20 of 21 revolutions, at every phase 0, 0.5, ..., 5.5 rad and
+# at every speed 2225, 2227, ..., 2241 rpm. Until session 7 the fast pole was -600 1/s: 25-305 N,
+# and partial rub at 1.0, 1.5, 3.0, 3.5, 5.0 and 5.5 rad (docs/validation.md). With the stiff loop
+# of [T Table 2.4] in contact as well the rub stays partial (contact 47 % of the last revolution,
+# -44 % mean); docs/controller.md
 # (C9a), (C26) has the scans (filter tau, poles).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
@@ -52,7 +55,7 @@ rub_scenario:
     orbit_filter: synchronous   # (C26): activation and target on the 1x component of the orbit
     orbit_filter_tau: 0.0055    # [s] per section (5-6 ms work, see the header)
     orbit_filter_sections: 2
-    contact_poles: {a: -305, b: 295, real: true}  # (C9a) in contact: real poles -10, -600 1/s (a soft, damped ring)
+    contact_poles: {a: -505, b: 495, real: true}  # (C9a) in contact: real poles -10, -1000 1/s (a soft, damped ring)
     r_limit: 0.06e-3       # activation [T 2.5] [m]: on |r_1x| (the 3x leaves 0.035 mm of it)
     r_release: 0.01e-3     # [m]: the ring wall may push the 1x down to here (C21)
     f_perm: 20             # target contact force [T 2.103] [N]

@@ -1,5 +1,5 @@
 # The 40 mm rig [T 4.1.1] at the model's own 3x-critical speed instead of [T]'s 2233 rpm: a study
-# of why rig40_2233rpm_controlled.yaml holds the rotor at 25-305 N where [T] has 20-120 N.
+# of why rig40_2233rpm_controlled.yaml holds the rotor at 43-295 N where [T] has 20-120 N.
 # [T 3.1.2]: at 2230-2240 rpm "the third order of the excitation caused by the speed droop of the
 # motor hits the first eigenfrequency". The calibrated model (docs/rig-parameters.md) has its
 # first forward mode 1.7 % below [T]'s, so its 3rd-order drive load meets the mode at 2176 rpm

@@ -109,7 +109,7 @@ TEST_CASE("the sampled FL loop has the poles exp(s T_c) of -270 +- 50j", "[contr
 
 TEST_CASE("(C10a) a real pole pair: the sampled loop has the poles exp(s1 T_c), exp(s2 T_c)",
           "[controller][poles]") {
-  // The compliant contact loop (C9a) of the 40 mm examples: s1 = -10, s2 = -600 1/s.
+  // A compliant contact loop (C9a) as the 40 mm examples had until session 7: s1 = -10, s2 = -600.
   const double T_c = 2e-4;
   PolePair p;
   p.a = -305.0;

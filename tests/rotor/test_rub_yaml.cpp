@@ -479,36 +479,42 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
 
 TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
           "[rotor][rub][yaml][controlled]") {
-  // examples/rig40_2233rpm_controlled.yaml as it is (1.6 s): the cascade on the orbit's 1x
-  // component (C26) with the compliant contact loop (C9a). [T 4.1.1]: synchronous full annular
-  // rub, deflection below 0.16 mm. Only at this exciter phase (and 5 more of 12): at the other
-  // six the run ends in partial rub (docs/validation.md); the resonance study below is robust.
+  // examples/rig40_2233rpm_controlled.yaml (1.6 s): the cascade on the orbit's 1x component
+  // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s. [T 4.1.1]:
+  // synchronous full annular rub, deflection below 0.16 mm. As it is (exciter phase 0) and at
+  // 1.0 and 3.0 rad, two of the six phases where the earlier loop (-10 / -600 1/s) ended in
+  // partial rub (docs/validation.md).
   const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
-  const Model model = parse_scenario(slurp(path), path);
-  RunRubAnalysis rub(model);
-  REQUIRE(rub.active());
-  Data data = make_data(model);
-  RunOptions run;
-  run.observer = rub.observer();
-  simulate(model, data, run);
-  rub.finish("");
-  const rotor::RubClassification& c = rub.classification();
-  REQUIRE(c.revolutions.size() >= 20);
-  int full = 0;
-  for (const rotor::RevolutionStats& r : c.revolutions)
-    if (r.state == rotor::RubState::kFullAnnularRub) ++full;
-  INFO("revolutions " << c.revolutions.size() << ", full annular rub " << full);
-  CHECK(full >= 15);
-  const rotor::RevolutionStats& last = c.revolutions.back();
-  CHECK(last.state == rotor::RubState::kFullAnnularRub);
-  CHECK(last.contact_fraction == 1.0);
-  CHECK(last.whirl_ratio == Approx(1.0).margin(0.05));
-  CHECK(last.peak_force < 400.0);  // 302 N (the uncontrolled twin's last revolution: 463 N)
-  const auto& cascade =
-      dynamic_cast<const control::CascadeController&>(*model.controllers[0].controller);
-  const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
-  CHECK(cascade.options().contact_gains);
-  CHECK(st.trajectory.activations == 1);
+  for (const std::string phase : {"0", "1.0", "3.0"}) {
+    INFO("exciter phase " << phase << " rad");
+    const Model model = parse_scenario(replaced(slurp(path), "order: 1, phase: 0, ramp: 0}",
+                                                "order: 1, phase: " + phase + ", ramp: 0}"),
+                                       path);
+    RunRubAnalysis rub(model);
+    REQUIRE(rub.active());
+    Data data = make_data(model);
+    RunOptions run;
+    run.observer = rub.observer();
+    simulate(model, data, run);
+    rub.finish("");
+    const rotor::RubClassification& c = rub.classification();
+    REQUIRE(c.revolutions.size() >= 20);
+    int full = 0;
+    for (const rotor::RevolutionStats& r : c.revolutions)
+      if (r.state == rotor::RubState::kFullAnnularRub) ++full;
+    INFO("revolutions " << c.revolutions.size() << ", full annular rub " << full);
+    CHECK(full >= 16);  // 18, 19, 20
+    const rotor::RevolutionStats& last = c.revolutions.back();
+    CHECK(last.state == rotor::RubState::kFullAnnularRub);
+    CHECK(last.contact_fraction == 1.0);
+    CHECK(last.whirl_ratio == Approx(1.0).margin(0.05));
+    CHECK(last.peak_force < 400.0);  // 295, 347, 304 N (the twin's last revolution: 463 N)
+    const auto& cascade =
+        dynamic_cast<const control::CascadeController&>(*model.controllers[0].controller);
+    const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
+    CHECK(cascade.options().contact_gains);
+    CHECK(st.trajectory.activations == 1);
+  }
 }
 
 TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [T 4.1.1]'s force",
@@ -572,7 +578,8 @@ TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [
   CHECK(c.late_max_force < 120.0);   // 56 N ([T]: 20-120 N)
   CHECK(c.late_deflection > 0.05e-3);  // the rotor is deflected: the 1x of the 500 N load
   CHECK(c.late_deflection < 0.16e-3);  // 0.099 mm ([T]: below 0.16 mm)
-  // The same at an exciter phase where rig40_2233rpm_controlled.yaml ends in partial rub.
+  // The same at an exciter phase where rig40_2233rpm_controlled.yaml ended in partial rub with
+  // the contact loop it had until session 7.
   const Result c3 = run("rig40_resonance_controlled.yaml", "3.0");
   CHECK(c3.c.revolutions.back().state == rotor::RubState::kFullAnnularRub);
   CHECK(c3.late_min_force > 10.0);
