@@ -16,7 +16,8 @@
 # current map with the [T 2.79] compensation): 1 activation at 1.014 s, synchronous full annular
 # rub in 19 of 21 revolutions, permanent contact over the last 0.3 s at 44-292 N (mean 152 N), a
 # 978 N catch (la_N the average over each 2e-4 s output row, docs/theory.md (S11a); the
-# step-sampled force of session 5 showed 8.6 kN), the mean force after 1 s 137 N ([T] -87 %),
+# step-sampled force of session 5 showed 8.6 kN), the mean force after the activation 140 N
+# against the twin's 131 N (+7 %; [T] -87 %),
 # deflection 0.141 mm mean over the last 0.3 s, 0.198 mm at most after 1.1 s. The regime is [T]'s, the force is not: the ring follows
 # the rotor's 3x ripple (docs/validation.md, 2233 rpm).
 options:
