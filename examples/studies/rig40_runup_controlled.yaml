@@ -4,7 +4,8 @@
 # (controller/cascade.h). [T]: the controller holds synchronous full annular rub through the
 # critical range, the contact force -65 %, and switches off when the range is crossed.
 # rubsim: docs/validation.md (the 40 mm rig's control is not reproduced, see there). r_limit is
-# 0.29 mm as in rig40_2233rpm_controlled.yaml (the drive's 3x orbit alone is 0.27 mm at 2233 rpm),
+# 0.29 mm on the raw orbit, as rig40_2233rpm_controlled.yaml had before its 1x filter (session 5;
+# the drive's 3x orbit alone is 0.27 mm at 2233 rpm),
 # so the cascade switches on only where the orbit is about to touch the ring. Measured against
 # rig40_runup.yaml: r_limit 0.15 mm 80 activations, peak 18.5 kN, mean 96 N (-35 %); r_limit
 # 0.29 mm 35 activations, peak 10.9 kN, mean 53 N against 152 N (-65 %), partial rub with
