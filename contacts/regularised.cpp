@@ -121,7 +121,7 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
 }
 
 // (H6) A contour pressed deeper than its own size (the disk's or the larger sphere's radius; no
-// limit for a point contact) is no contact any more but a run that has blown up: the explicit, stiff
+// limit for a point contact) is no contact any more but a run that has blown up: the explicit
 // force too stiff for dt (omega_c dt << 1 fails), or a law without a bound on the whirl it
 // drives. Stops the run instead of letting it go on to 1e200 (only on the failure path:
 // allocates).
