@@ -105,18 +105,9 @@ HuntCrossleyContact::HuntCrossleyContact(HuntCrossleyParameters parameters)
     fail(w + ": friction coefficient mu must be >= 0, got " + num(p_.mu));
   if (!(p_.v_eps > 0.0) || !std::isfinite(p_.v_eps))
     fail(w + ": sat width v_eps must be > 0 m/s, got " + num(p_.v_eps) + " m/s");
-  // (H6) the contour's size
-  switch (p_.kind) {
-    case ContactKind::kCircleInCircle:
-      penetration_limit_ = p_.radius1;
-      break;
-    case ContactKind::kSphereSphere:
-      penetration_limit_ = std::max(p_.radius1, p_.radius2);
-      break;
-    case ContactKind::kSpherePlane:
-      penetration_limit_ = p_.radius1;
-      break;
-  }
+  // (H6) the contour's size: the disk or sphere radius (the larger of two spheres)
+  penetration_limit_ =
+      p_.kind == ContactKind::kSphereSphere ? std::max(p_.radius1, p_.radius2) : p_.radius1;
   if (!(penetration_limit_ > 0.0)) penetration_limit_ = std::numeric_limits<double>::infinity();
 }
 

@@ -29,8 +29,6 @@ ControlledRubScenario add_controlled_rub_scenario(ModelBuilder& b, RubScenarioSp
     throw std::invalid_argument("controlled rub scenario '" + spec.name +
                                 "': edge_planes is not available on the active bearing's ring "
                                 "(the mid-plane contact only)");
-  rig.contacts.clear();
-  rig.hunt_crossley.clear();
   add_rub_contact(b, rig_options, "rub", disk, rig.ring_frame, rig);  // the rig's law, either kind
   rig.contact = rig.contacts.empty() ? -1 : rig.contacts.front();
 
