@@ -237,6 +237,10 @@ class ScenarioReader {
         source_.fail(output_mark_, "options: output_interval [s]: " + num(o.output_interval) +
                                        " s is not an integer multiple of the step dt = " +
                                        num(o.dt) + " s" + from_flags);
+      if (o.output_interval > o.t_end - o.t0)
+        source_.fail(output_mark_, "options: output_interval [s]: " + num(o.output_interval) +
+                                       " s is longer than the run, t_end - t0 = " +
+                                       num(o.t_end - o.t0) + " s" + from_flags);
     }
     try {
       validate(o);

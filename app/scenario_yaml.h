@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/scenario.h"
+#include "engine/format.h"
 #include "engine/time_function.h"
 
 namespace rubsim::scenario_yaml {
@@ -27,11 +28,7 @@ using std::size_t;
 /// At most this many names are listed in an "unknown frame/body" message.
 inline constexpr size_t kMaxListedNames = 24;
 
-inline std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+using rubsim::num;
 
 inline std::string join(const Strings& items, size_t max_items = kMaxListedNames) {
   std::string out;

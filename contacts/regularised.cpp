@@ -3,22 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "contacts/geometry.h"
+#include "engine/format.h"
 #include "engine/stages.h"
 
 namespace rubsim {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 [[noreturn]] void fail(const std::string& what) { throw ModelError(what); }
 

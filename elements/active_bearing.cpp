@@ -5,9 +5,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <memory>
-#include <sstream>
 
 #include "elements/elements.h"
+#include "engine/format.h"
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -16,11 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 Eigen::Matrix2d rot(double phi) {
   Eigen::Matrix2d R;

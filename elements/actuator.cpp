@@ -5,9 +5,9 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "engine/data.h"
+#include "engine/format.h"
 #include "engine/model_builder.h"
 #include "engine/stages.h"
 
@@ -15,11 +15,6 @@ namespace rubsim {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 void require_positive(double v, const std::string& who, const std::string& quantity,
                       const std::string& unit) {

@@ -4,17 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
+
+#include "engine/format.h"
 
 namespace rubsim {
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 [[noreturn]] void fail(const std::string& what) { throw ModelError(what); }
 
@@ -383,6 +378,9 @@ void validate(const Options& o) {
     if (std::abs(n - std::round(n)) > 1e-6 * n || std::round(n) < 1.0)
       opt("output interval " + num(o.output_interval) + " s is not an integer multiple of the step " +
           num(o.dt) + " s");
+    if (o.output_interval > o.t_end - o.t0)
+      opt("output interval " + num(o.output_interval) + " s is longer than the run (t_end - t0 = " +
+          num(o.t_end - o.t0) + " s): it would write the initial row only; 0 writes none");
   }
   if (o.max_dumps < 0) opt("max_dumps must be >= 0, got " + std::to_string(o.max_dumps));
   if (!(o.flush_interval > 0.0)) opt("flush interval must be > 0 s, got " + num(o.flush_interval));

@@ -1,5 +1,7 @@
 #include "engine/time_function.h"
 
+#include "engine/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -91,10 +93,12 @@ void validate(const TimeFunction& f, const std::string& owner) {
   if (!std::isfinite(f.a) || !std::isfinite(f.t0) || !std::isfinite(f.T) ||
       !std::isfinite(f.frequency) || !std::isfinite(f.phase))
     fail("parameters must be finite");
-  if ((f.kind == TimeFunctionKind::kPulse || f.kind == TimeFunctionKind::kRamp) && f.T < 0.0)
-    fail("duration T must be >= 0 s, got " + std::to_string(f.T) + " s");
+  if (f.kind == TimeFunctionKind::kRamp && f.T < 0.0)
+    fail("duration T must be >= 0 s (0: a step), got " + num(f.T) + " s");
+  if (f.kind == TimeFunctionKind::kPulse && !(f.T > 0.0))  // T = 0 would carry no impulse
+    fail("duration T must be > 0 s, got " + num(f.T) + " s");
   if (f.kind == TimeFunctionKind::kSine && f.frequency < 0.0)
-    fail("frequency must be >= 0 Hz, got " + std::to_string(f.frequency) + " Hz");
+    fail("frequency must be >= 0 Hz, got " + num(f.frequency) + " Hz");
   if (f.kind == TimeFunctionKind::kTable) {
     if (f.table_t.size() < 2 || f.table_t.size() != f.table_f.size())
       fail("table needs >= 2 points and as many values as times");

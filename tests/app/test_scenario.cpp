@@ -476,6 +476,15 @@ TEST_CASE("scenario: bad input gives one line with the place and the quantity",
         parse_scenario(kBall, "bad.yaml", ScenarioOverrides{std::nullopt, 3e-4}),
         Contains("not an integer multiple") && Contains("dt = 0.0003 s from the command line"));
   }
+  SECTION("an output interval longer than the run (it would write the initial row only)") {
+    REQUIRE_THROWS_WITH(
+        parse(ball_with("  dt: 1.0e-4", "  dt: 1.0e-4\n  output_interval: 1.0e300")),
+        StartsWith("bad.yaml:3:3: options: output_interval [s]: 1e+300 s is longer than the run, "
+                   "t_end - t0 = "));
+    REQUIRE_THROWS_WITH(parse_scenario(kBall, "bad.yaml", ScenarioOverrides{5e-4, std::nullopt}),
+                        Contains("longer than the run") &&
+                            Contains("t_end = 0.0005 s from the command line"));
+  }
   SECTION("options the engine refuses, placed at the options section") {
     REQUIRE_THROWS_WITH(parse(ball_with("  t_end: 0.1", "  t_end: 0.1\n  theta: 0.3")),
                         StartsWith("bad.yaml:2:3: options: theta must be in [0.5, 1], got 0.3"));
@@ -533,7 +542,11 @@ TEST_CASE("scenario: bad input gives one line with the place and the quantity",
         parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
                                    "     shape: {kind: pulse, t0: 0.1, T: -0.5}}\n"),
         StartsWith("bad.yaml:18:13: loads[0] 'p': shape: time function 'pulse': duration T must be "
-                   ">= 0 s"));
+                   "> 0 s, got -0.5"));
+    REQUIRE_THROWS_WITH(  // a pulse of no duration carries no impulse: refused, not silently nothing
+        parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
+                                   "     shape: {kind: pulse, t0: 0.1, T: 0}}\n"),
+        Contains("time function 'pulse': duration T must be > 0 s, got 0 s"));
     REQUIRE_THROWS_WITH(
         parse(std::string(kBall) + "loads:\n  - {name: p, frame: ball, force: [1, 0, 0],\n"
                                    "     shape: {kind: pulse, frequency: 3}}\n"),
