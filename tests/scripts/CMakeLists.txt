@@ -46,3 +46,24 @@ add_test(NAME scripts_tracking
                  $<TARGET_FILE:tracking_circle> ${PROJECT_SOURCE_DIR}/scripts
                  ${scripts_out}/tracking)
 set_tests_properties(scripts_tracking PROPERTIES TIMEOUT 300 LABELS "scripts;controller")
+
+# Bad input never crashes: scripts/fuzz_scenarios.py replaces every third value of four example
+# files by -1, 0, 1e300, nan, inf, a string, a list, a map and null (and removes each key), runs
+# each mutant for 5 ms and fails on a signal, an uncaught exception, a bad-input error without
+# the file's name, or a finished run whose summary is not finite (729 runs, 20 s). The
+# full campaign over every example (`--every 1`) found nothing else (docs/user-guide.md).
+add_test(NAME scripts_fuzz_scenarios
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_scenarios.py
+                 --rubsim $<TARGET_FILE:rubsim> --every 3 --work ${scripts_out}/fuzz
+                 ${PROJECT_SOURCE_DIR}/examples/oscillator.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/disk_in_ring.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/spinning_top.yaml
+                 ${PROJECT_SOURCE_DIR}/examples/rig12_500rpm_controlled.yaml)
+set_tests_properties(scripts_fuzz_scenarios PROPERTIES TIMEOUT 600 LABELS scripts)
+# ... and the campaign can fail: on a stand-in that crashes it must exit 1.
+add_test(NAME scripts_fuzz_detects_a_crash
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_scenarios.py
+                 --rubsim ${CMAKE_CURRENT_SOURCE_DIR}/crashing_rubsim.sh --every 50
+                 --work ${scripts_out}/fuzz_crash ${PROJECT_SOURCE_DIR}/examples/oscillator.yaml)
+set_tests_properties(scripts_fuzz_detects_a_crash PROPERTIES WILL_FAIL TRUE TIMEOUT 60
+                     LABELS scripts)
