@@ -8,7 +8,8 @@
 # elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub in the
-# second (last) revolution, 17.9 N mean, 20.8 N peak (144 N at the catch); 400 and 600 rpm
+# second (last) revolution, 17.9 N mean, 20.8 N peak (301 N at the catch, la_N:
+# the average over each output row, docs/theory.md (S11a)); 400 and 600 rpm
 # settle the same way at 18.0 and 19.4 N.
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps

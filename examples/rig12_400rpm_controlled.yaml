@@ -9,7 +9,7 @@
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub in the last
 # 2 revolutions, 18.0 N mean, 19.1 N peak in the last (21.9 N peak after the first revolution;
-# 1.5 kN at the catch, one step). 200 rpm: 17.9 N, 600 rpm: 19.4 N.
+# 280 N at the catch, la_N of the output row). 200 rpm: 17.9 N, 600 rpm: 19.4 N.
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (4 revolutions) after the load

@@ -1,17 +1,17 @@
 # [T 4.2.3, Figs. 4.9 (a), 4.10 (a), 4.11 (a)]: the procedure of [T 4.2.2] with a lubricated
-# auxiliary bearing ("low friction"; the dry case, "high friction", is rig12_500rpm_controlled.yaml).
-# [T]: both controlled; with low friction the contact force is a little lower, the orbit larger
-# and smoother, the deflection fluctuates less. mu = 0.1 is chosen for a greased steel bushing
-# ([T] gives no value; docs/rig-parameters.md).
-# The ring is on the active auxiliary bearing (the five-body linkage with its two actuators,
-# elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
-# measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
-# rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub from the
-# second revolution in contact, 20.7 N mean, 21.9 N peak in the last revolution (26.2 N after the
-# first; 1.5 kN at the catch, one step). Against [T]: the force is a little higher than dry
-# (18.6 N), and the orbit smaller (0.285 mm mean deflection against 0.298 mm; probably the dry
-# friction's moment on the ring, which the controller's force-only model (BM1) does not see and
-# the yield compensation (C21a) therefore leaves uncompensated).
+# auxiliary bearing ("low friction"; the dry case, "high friction", is
+# rig12_500rpm_controlled.yaml). [T]: both controlled; with low friction the contact force is a
+# little lower, the orbit larger and smoother, the deflection fluctuates less. mu = 0.1 is chosen
+# for a greased steel bushing ([T] gives no value; docs/rig-parameters.md). The ring is on the
+# active auxiliary bearing (the five-body linkage with its two actuators, elements/active_bearing.h)
+# under the cascade at 5 kHz (controller/cascade.h, docs/controller.md); measured results:
+# rotor/README.md "Controlled rub scenarios" and docs/validation.md. rubsim (rotor/README.md
+# "Controlled rub scenarios"): synchronous full annular rub from the second revolution in contact,
+# 20.7 N mean, 21.9 N peak in the last revolution (26.2 N after the first; 153 N at the catch, la_N
+# of the output row). Against [T]: the force is a little higher than dry (18.6 N), and the orbit
+# smaller (0.285 mm mean deflection against 0.298 mm; probably the dry friction's moment on the
+# ring, which the controller's force-only model (BM1) does not see and the yield compensation (C21a)
+# therefore leaves uncompensated).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (5 revolutions) after the load

@@ -1,14 +1,14 @@
-# [T 4.2.2, Figs. 4.7 (a), 4.8 (a); 4.2.1, Fig. 4.6 (a); 5.8, Fig. 5.4 (a)]: the "12 mm shaft" rig at
-# 500 rpm, auxiliary bearing without control (fixed mechanically, concentric), no lubrication. At
-# t = 1.0 s the magnetic bearing switches on a radial force rotating synchronously with the shaft
-# (a suddenly arising unbalance). [T]: "rubbing in the very destructive state of backward
-# whirling. The contact force is very high, up to 5000 N" (5500 N in [T 5.8]), the rotor
-# deflection "extraordinary high" because the auxiliary bearing yields.
+# [T 4.2.2, Figs. 4.7 (a), 4.8 (a); 4.2.1, Fig. 4.6 (a); 5.8, Fig. 5.4 (a)]: the "12 mm shaft" rig
+# at 500 rpm, auxiliary bearing without control (fixed mechanically, concentric), no lubrication. At
+# t = 1.0 s the magnetic bearing switches on a radial force rotating synchronously with the shaft (a
+# suddenly arising unbalance). [T]: "rubbing in the very destructive state of backward whirling. The
+# contact force is very high, up to 5000 N" (5500 N in [T 5.8]), the rotor deflection "extraordinary
+# high" because the auxiliary bearing yields.
 #
 # rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"; rubsim run prints the rub state
-# and writes it to observers/rub_state): partial rub for two revolutions, then backward whirl
-# at about -22.4 x the spin (187 Hz) with peak contact force about 4.0 kN (mean 3.5 kN in the last
-# revolution), deflection 0.52 mm.
+# and writes it to observers/rub_state): partial rub in the first revolution, backward whirl from
+# the second at about -22.4 x the spin (187 Hz) with peak contact force about 4.0 kN (mean 3.5 kN in
+# the last revolution), deflection 0.52 mm.
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12SynchronousLoad500rpm)
 # (rotor/rub_scenarios.h; every key is written out here so that it can be edited and swept).

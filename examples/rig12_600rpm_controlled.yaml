@@ -9,7 +9,7 @@
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub from the
 # second revolution in contact, 19.4 N mean, 20.2 N peak in the last revolution (31.5 N peak after
-# the first; 2.2 kN at the catch, one step). 400 rpm: 18.0 N, 200 rpm: 17.9 N.
+# the first; 252 N at the catch, la_N of the output row). 400 rpm: 18.0 N, 200 rpm: 17.9 N.
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (6 revolutions) after the load

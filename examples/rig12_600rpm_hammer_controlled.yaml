@@ -23,24 +23,24 @@
 # the controller to stand-by (latched: switch-on again only at the concentric ring's wall);
 # t_release 0.1 s (C17): one revolution, longer than the free orbit's period (~30 ms), so a free
 # orbit through the centre does not count as "load gone" (with the default 2 ms, 80 and 100 N
-# blows released and switched on again 5 and 97 times, and 80 N locked into rolling whirl).
+# blows are released and switched on again 96 and 72 times, though without whirl).
 # v_target_max 0.02 m/s (C21b): the ring target slews instead of jumping across the bearing when
-# the free orbit passes near the centre (phi flips by pi); without it the ring's own swings caused
-# most impacts after the first (peak 294 N, 14 impacts).
+# the free orbit passes near the centre (phi flips by pi); without it the ring's own swings cause
+# most impacts after the first (19 impacts instead of 6; the same 284 N first impact).
 # Measured (rubsim run this file --twin the uncontrolled twin's result; dt 2e-5 s; la_N the
 # average force over each 5 kHz output row, docs/theory.md (S11a)): rub state "no contact" (16 of
-# 19 revolutions, 3 partial rub), 1 activation (1.0042 s), 6 impacts, peak 284 N at the first
-# impact (28 N after the first revolution), mean 0.11 N to 3.0 s (uncontrolled: 4.2 kN peak,
-# 2.7 kN mean: -93 % and -100 %),
-# largest deflection 0.358 mm (1.19 delta0, at the first impact; uncontrolled 0.52 mm: -31 %,
-# [T] -40 %), controller off and the ring concentric from 2.51 s. Blows of 80, 100 and 150 N
-# (dt 2e-5; 100 and 150 N also 1e-5 before (S11a)): no whirl, 1 activation, off by 1.97-2.73 s,
-# peaks 116-309 N; from 165 N (the window's edge) rolling backward whirl (r_w -133); the 500 N blow of
-# earlier sessions locks into it within 0.1 s. At 50 N (which alone never touches the ring) the
-# catch leaves a light partial rub that the ring's own push keeps up (docs/controller.md (C17a),
-# measured before the current map's compensation of session 5). v_target_max is not used in the
-# synchronous-load examples: there it costs the full annular rub (500 rpm: partial rub, 90 N
-# peak in the last revolution).
+# 20 revolutions, 4 partial rub; compare.py after its 1.004 s split: 16 of 19), 1 activation (1.0042
+# s), 6 impacts, peak 284 N at the first impact (28 N after the first revolution), mean 0.11 N to
+# 3.0 s (uncontrolled: 4.2 kN peak, 2.7 kN mean: -93 % and -100 %), largest deflection 0.358 mm
+# (1.19 delta0, at the first impact; uncontrolled 0.54 mm: -34 %, [T] -40 %), controller off and the
+# ring concentric from 2.51 s. Blows of 80, 100 and 150 N (dt 2e-5; 100 and 150 N also 1e-5 before
+# (S11a)): no whirl, 1 activation, off by 1.97-2.73 s, peaks 116-309 N; from 165 N (the window's
+# edge) rolling backward whirl (r_w -133); the 500 N blow of earlier sessions locks into it within
+# 0.1 s. At 50 N (which alone never touches the ring) the cascade switches on at 1.007 s and, the
+# ring held at the centre by (C21), waits in the approach phase to the end (the free orbit stays
+# above r_release): no contact in 30 revolutions. v_target_max is not used in the synchronous-load
+# examples: there it costs the full annular rub (500 rpm: partial rub, 72 N peak in the last
+# revolution).
 options:
   dt: 2.0e-5               # the linkage's joints and stops; T_c = 2e-4 s is 10 steps
   t_end: 3.0               # 2 s after the blow: release and stand-by (the orbit rings down slowly)

@@ -3,13 +3,14 @@
 # the impact ... the destructive backward whirling with a very high contact force occurs. The
 # contact force is very high - up to 3200 N. The deflection of the rotor goes up to 0.5 mm."
 #
-# rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"): backward whirl from the first
-# revolution after the impact, -18.6 x the spin (187 Hz), last revolution 4.2 kN peak, 3.47 kN
-# mean. The hammer is a 2 ms rectangular pulse of 135 N along x (0.27 N s, a light hand-hammer
-# tap; [T] gives no figure), the blow of the controlled twin (its header says why). Other blows
-# (rubsim run, this file): 100 N no whirl (4 impacts, 73 N peak); 120, 150, 165 N and 500 N (the
-# blow until session 5) backward whirl r_w -18.6, last revolution peak 3.9-4.4 kN, mean
-# 3.43-3.48 kN: the whirl, not the blow, sets the force.
+# rubsim (docs/rig-parameters.md, "Uncontrolled rub scenarios"): the first revolution after the
+# impact is a partial rub (8 impacts), backward whirl from the second on, -18.6 x the spin
+# (187 Hz), last revolution 4.2 kN peak, 3.47 kN mean. The hammer is a 2 ms rectangular pulse of
+# 135 N along x (0.27 N s, a light hand-hammer tap; [T] gives no figure), the blow of the
+# controlled twin (its header says why). Other blows (rubsim run, this file; forces la_N, the
+# average over each output row): 100 N no whirl (4 impacts, 186 N peak); 120, 150, 165 N and
+# 500 N (the blow until session 5) backward whirl r_w -18.6, last revolution peak 3.8-4.4 kN,
+# mean 3.43-3.50 kN: the whirl, not the blow, sets the force.
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12HammerImpact600rpm).
 options:

@@ -5,33 +5,31 @@
 # synchronous full annular rub with 20-120 N and the deflection below 0.16 mm.
 # Measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim: on the raw rotor centre NOT reproduced. The drive's 3rd-order load drives a free 3x
-# orbit of 0.245-0.267 mm before the exciter (0.5-1.0 s); the exciter's 1x response under the load
-# is only about 0.1 mm. On the raw rotor centre the cascade (a synchronous tracker behind a ~43 Hz
-# actuator loop) chases the 3x (peaks of session 5, before (S11a): one step's La / dt): with
-# r_limit = 0.15 mm 53 activations, 14.7 kN peak; with r_limit
-# = 0.29 mm (above the 3x orbit) 8 activations, partial rub with impacts, peak 7.96 kN, mean
-# 87.9 N against 122 N (-28 %), deflection up to 0.32 mm, no contact at the end.
-# Here the cascade follows the synchronous (1x) component of the orbit, (C26) of
-# docs/controller.md (orbit_filter, two sections of 5.5 ms): the 3x leaves |r_1x| below 0.035 mm
-# before the load, so r_limit is set to 0.06 mm, below the 1x response (0.15 mm is never reached:
-# no activation; 0.1 mm switches on at 1.032 s, 17 ms later, with the same steady rub and a 3.8 kN
-# catch), and the ring wall may push the 1x down to r_release = 0.01 mm. Measured (dt 2e-5,
-# --twin of the uncontrolled file; the current map with the [T 2.79] compensation, (C14)); in
-# contact the actuator loop is the compliant one of (C9a) (contact_poles: real poles -10 and
-# -1000 1/s, a soft, damped ring): 1 activation at 1.015 s, synchronous full annular rub in 18 of
-# 21 revolutions, permanent contact over the last 0.3 s at 43-295 N (mean 152 N; the last
-# revolution 295 N peak against the twin's 464 N), the catch 1562 N (la_N averaged over each
-# 2e-4 s output row, (S11a); 0.95-2.0 kN over 2225-2241 rpm), the mean after 1 s 136 N against
-# the twin's 121 N (+13 %: the ring has to follow the rotor's 3x ripple of +-0.074 mm, +-92-113 N
-# of its inertia, docs/validation.md; [T] 20-120 N, -80 %), the deflection 0.143 mm mean over the
-# last 0.3 s, 0.201 mm at most after 1.1 s ([T]: below 0.16 mm). The same at dt 1e-5 (the last
-# revolution 294.5 against 294.8 N). Robust in the exciter's phase and the speed: synchronous
-# full annular rub at the end, 18-20 of 21 revolutions, at every phase 0, 0.5, ..., 5.5 rad and
-# at every speed 2225, 2227, ..., 2241 rpm. Until session 7 the fast pole was -600 1/s: 25-305 N,
-# and partial rub at 1.0, 1.5, 3.0, 3.5, 5.0 and 5.5 rad (docs/validation.md). With the stiff loop
-# of [T Table 2.4] in contact as well the rub stays partial (contact 47 % of the last revolution,
-# -44 % mean); docs/controller.md
-# (C9a), (C26) has the scans (filter tau, poles).
+# orbit before the exciter (0.5-1.0 s) whose largest radius per revolution is 0.21-0.27 mm; the
+# exciter's 1x response under the load is only about 0.1 mm. On the raw rotor centre the cascade (a
+# synchronous tracker behind a ~43 Hz actuator loop) chases the 3x (peaks of session 5, before
+# (S11a): one step's La / dt): with r_limit = 0.15 mm 53 activations, 14.7 kN peak; with r_limit =
+# 0.29 mm (above the 3x orbit) 8 activations, partial rub with impacts, peak 7.96 kN, mean 87.9 N
+# against 122 N (-28 %), deflection up to 0.32 mm, no contact at the end. Here the cascade follows
+# the synchronous (1x) component of the orbit, (C26) of docs/controller.md (orbit_filter, two
+# sections of 5.5 ms): the 3x leaves |r_1x| below 0.035 mm before the load, so r_limit is set to
+# 0.06 mm, below the 1x response (0.15 mm is never reached: no activation; 0.1 mm switches on at
+# 1.032 s, 17 ms later, with the same steady rub and a 1216 N catch), and the ring wall may push the
+# 1x down to r_release = 0.01 mm. Measured (dt 2e-5, --twin of the uncontrolled file; the current
+# map with the [T 2.79] compensation, (C14)); in contact the actuator loop is the compliant one of
+# (C9a) (contact_poles: real poles -10 and -1000 1/s, a soft, damped ring): 1 activation at 1.015 s,
+# synchronous full annular rub in 18 of 21 revolutions, permanent contact over the last 0.3 s at
+# 43-295 N (mean 152 N; the last revolution 295 N peak against the twin's 464 N), the catch 1562 N
+# (la_N averaged over each 2e-4 s output row, (S11a); 0.95-2.0 kN over 2225-2241 rpm), the mean
+# after 1 s 136 N against the twin's 121 N (+13 %: the ring has to follow the rotor's 3x ripple of
+# +-0.064 mm, +-79-98 N of its inertia, docs/validation.md; [T] 20-120 N, -80 %), the deflection
+# 0.143 mm mean over the last 0.3 s, 0.201 mm at most after 1.1 s ([T]: below 0.16 mm). The same at
+# dt 1e-5 (the last revolution 294.5 against 294.8 N). Robust in the exciter's phase and the speed:
+# synchronous full annular rub at the end, 18-20 of 21 revolutions, at every phase 0, 0.5, ..., 5.5
+# rad and at every speed 2225, 2227, ..., 2241 rpm. Until session 7 the fast pole was -600 1/s:
+# 25-305 N, and partial rub at 1.0, 1.5, 3.0, 3.5, 5.0 and 5.5 rad (docs/validation.md). With the
+# stiff loop of [T Table 2.4] in contact as well the rub stays partial (contact 50 % of the last
+# revolution, -40 % mean); docs/controller.md (C9a), (C26) has the scans (filter tau, poles).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6

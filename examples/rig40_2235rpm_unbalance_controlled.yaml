@@ -5,7 +5,7 @@
 # controller switches on a few milliseconds after the load and holds synchronous full annular rub,
 # the contact force reduced by 87 %.
 # rubsim: on the raw rotor centre not reproduced: with r_limit = 0.15 mm below the drive's
-# 0.25-0.27 mm pre-load 3x orbit 38 activations; with r_limit = 0.29 mm (no activation before
+# 0.20-0.26 mm pre-load 3x orbit 38 activations; with r_limit = 0.29 mm (no activation before
 # the load, [T 2.5]) 7 activations, partial rub with impacts, mean 95.3 N against 142 N
 # uncontrolled (-33 %), deflection up to 0.32 mm (session 5). Here, as in
 # rig40_2233rpm_controlled.yaml (see there, also for how narrow the tuning is), the cascade
@@ -18,8 +18,8 @@
 # 978 N catch (la_N the average over each 2e-4 s output row, docs/theory.md (S11a); the
 # step-sampled force of session 5 showed 8.6 kN), the mean force after the activation 140 N
 # against the twin's 131 N (+7 %; [T] -87 %),
-# deflection 0.141 mm mean over the last 0.3 s, 0.198 mm at most after 1.1 s. The regime is [T]'s, the force is not: the ring follows
-# the rotor's 3x ripple (docs/validation.md, 2233 rpm).
+# deflection 0.141 mm mean over the last 0.3 s, 0.198 mm at most after 1.1 s. The regime is [T]'s,
+# the force is not: the ring follows the rotor's 3x ripple (docs/validation.md, 2233 rpm).
 options:
   dt: 2.0e-5               # the linkage; T_c = 2e-4 s is 10 steps
   t_end: 1.6               # 0.6 s (22 revolutions) after the unbalance

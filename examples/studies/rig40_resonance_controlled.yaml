@@ -8,7 +8,7 @@
 # "between 20 N and 120 N", "below 0.16 mm". The permanent contact adds the linkage's mass to the
 # rotor at the contact disk and detunes the resonance ([T 1]: "a shift of the resonant
 # frequencies of a rubbing rotor running at a critical speed"), so the 3x ripple that costs
-# rig40_2233rpm_controlled.yaml its +-92-113 N is gone. Not reproduced here: the catch (impacts
+# rig40_2233rpm_controlled.yaml its +-79-98 N is gone. Not reproduced here: the catch (impacts
 # to 1.2 kN in the first 0.1 s, while the ring closes in on the still-large 3x orbit; the ring
 # yields under them and the deflection reaches 0.37 mm once, at 1.01 s), and the
 # twin's steady level (its impacts detune the resonance too); docs/validation.md.
