@@ -12,8 +12,8 @@
 # 0.29 mm (above the 3x orbit) 8 activations, partial rub with impacts, peak 7.96 kN, mean 87.9 N
 # against 122 N (-28 %), deflection up to 0.32 mm, no contact at the end. Here the cascade follows
 # the synchronous (1x) component of the orbit, (C26) of docs/controller.md (orbit_filter, two
-# sections of 5.5 ms): the 3x leaves |r_1x| below 0.035 mm before the load, so r_limit is set to
-# 0.06 mm, below the 1x response (0.15 mm is never reached: no activation; 0.1 mm switches on at
+# sections of 5.5 ms): the 3x leaves |r_1x| at 0.035 mm at most before the load, so r_limit is set
+# to 0.06 mm, below the 1x response (0.15 mm is never reached: no activation; 0.1 mm switches on at
 # 1.032 s, 17 ms later, with the same steady rub and a 1216 N catch), and the ring wall may push the
 # 1x down to r_release = 0.01 mm. Measured (dt 2e-5, --twin of the uncontrolled file; the current
 # map with the [T 2.79] compensation, (C14)); in contact the actuator loop is the compliant one of
