@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "contacts/fclib_io.h"
 #include "contacts/prox_solver.h"
@@ -22,6 +23,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// AddressSanitizer brings its own operator new (the nothrow and array forms Catch2 uses
+// included) and reports a mismatch against a replacement: under ASan (RUBSIM_SANITIZE) only
+// Eigen's no-malloc check runs, as in tests/engine/test_h5_series.cpp.
+#if !defined(__SANITIZE_ADDRESS__)
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -29,6 +34,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 TEST_CASE("solve_prox does not allocate once the workspace is sized", "[contacts][solver]") {
   const rubsim::ContactProblem problem =
@@ -58,4 +64,10 @@ TEST_CASE("solve_prox does not allocate once the workspace is sized", "[contacts
       REQUIRE(std::isfinite(error));
     }
   }
+#if !defined(__SANITIZE_ADDRESS__)
+  const long at_end = g_allocations.load();
+  std::vector<double> probe(16, 1.0);  // the counter is live: a heap allocation is counted
+  REQUIRE(g_allocations.load() > at_end);
+  REQUIRE(probe.back() == 1.0);
+#endif
 }
