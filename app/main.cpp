@@ -3,6 +3,7 @@
 //
 //   rubsim run SCENARIO [-o FILE] [--t-end T] [--dt DT] [--twin TWIN.h5 [--twin-from T]] [--quiet]
 //   rubsim modal SCENARIO [-o FILE] [--speeds A:B:N] [--modes N] [--quiet]
+//   rubsim check FILE... [--t-end T] [--dt DT]    (scenario or sweep files: read and build only)
 //   rubsim sweep SWEEP [-o DIR] [-j N] [--retry-failed] [--quiet]      (app/sweep_command.h)
 //   rubsim runup RESULT [RUNDOWN] --rub SPEC [--bin-width W] [-o CSV]  (app/sweep_command.h)
 //   rubsim plot RESULT --what WHAT -o PNG ... / rubsim compare A B ...  (app/script_commands.h)
@@ -21,16 +22,20 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/modal_command.h"
 #include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
 #include "app/script_commands.h"
+#include "app/sweep.h"
 #include "app/sweep_command.h"
 #include "engine/data.h"
+#include "engine/format.h"
 #include "engine/model_builder.h"
 #include "engine/simulate.h"
 
@@ -143,6 +148,76 @@ int run_command(const RunArgs& args) {
   return kExitOk;
 }
 
+struct CheckArgs {
+  std::vector<std::string> files;
+  std::optional<double> t_end;  ///< [s]
+  std::optional<double> dt;     ///< [s]
+};
+
+void add_check_command(CLI::App& app, CheckArgs& args) {
+  CLI::App* check = app.add_subcommand(
+      "check", "read and build scenario or sweep files without running them: the model's sizes, "
+               "step count and output, or every case of a sweep");
+  check->add_option("FILE", args.files, "scenario files, or sweep files (a `base` and `parameters`)")
+      ->required();
+  check->add_option("--t-end", args.t_end, "end time [s], replaces options.t_end (scenarios)");
+  check->add_option("--dt", args.dt, "time step [s], replaces options.dt (scenarios)");
+}
+
+/// One paragraph on a built model: what it holds, how long the run is and what it writes.
+std::string describe_model(const rubsim::Model& m) {
+  const rubsim::Options& o = m.options;
+  std::ostringstream s;
+  s << "  bodies " << m.bodies.size() << " (nq " << m.nq << ", nu " << m.nu << "), joints "
+    << m.joints.size() << ", contacts " << m.contacts.size() << " (" << m.n_rows
+    << " constraint rows), springs " << m.springs.size() << ", loads " << m.loads.size()
+    << ", force elements " << m.force_elements.size() << "\n";
+  if (!m.controllers.empty()) {
+    s << "  controllers";
+    for (const rubsim::ControllerSlot& c : m.controllers)
+      s << " '" << c.controller->name() << "' (T_c " << rubsim::num(c.period) << " s, " << c.every
+        << " steps)";
+    s << ", sensors " << m.sensors.size() << "\n";
+  }
+  const long steps = std::lround((o.t_end - o.t0) / o.dt);
+  s << "  " << rubsim::to_string(o.integrator) << ", dt " << rubsim::num(o.dt) << " s, t = "
+    << rubsim::num(o.t0) << " .. " << rubsim::num(o.t_end) << " s: " << steps << " steps; ";
+  if (m.output_every > 0)
+    s << "an output row every " << m.output_every << " steps (" << steps / m.output_every + 1
+      << " rows)\n";
+  else
+    s << "no output (output_interval: 0)\n";
+  return s.str();
+}
+
+/// `rubsim check`: each file read and built as `run` / `sweep` would (exit 1 at the first that
+/// cannot be), nothing simulated or written.
+int check_command(const CheckArgs& args) {
+  rubsim::ScenarioOverrides overrides;
+  overrides.t_end = args.t_end;
+  overrides.dt = args.dt;
+  for (const std::string& file : args.files) {
+    const std::string text = rubsim::read_scenario_text(file);
+    if (rubsim::is_sweep_text(text)) {
+      if (overrides.t_end || overrides.dt)
+        throw InputError(file + ": --t-end and --dt apply to scenario files, not to sweeps");
+      const rubsim::SweepSpec spec = rubsim::parse_sweep(text, file);
+      const std::vector<rubsim::SweepCase> cases = rubsim::sweep_cases(spec);
+      for (const rubsim::SweepCase& c : cases) {
+        const rubsim::Model model = rubsim::parse_scenario(
+            c.scenario, file + " (" + rubsim::case_name(c.index) + ": " + c.label + ")");
+        (void)rubsim::make_data(model);
+      }
+      std::cout << file << ": sweep of " << cases.size() << " cases; every case builds\n";
+    } else {
+      const rubsim::Model model = rubsim::parse_scenario(text, file, overrides);
+      (void)rubsim::make_data(model);
+      std::cout << file << ": the model builds\n" << describe_model(model);
+    }
+  }
+  return kExitOk;
+}
+
 struct ModalArgs {
   std::string scenario;
   std::string output;  ///< empty: default_modal_output_path(scenario)
@@ -212,6 +287,8 @@ int main(int argc, char** argv) {
   add_run_command(app, run_args);
   ModalArgs modal_args;
   add_modal_command(app, modal_args);
+  CheckArgs check_args;
+  add_check_command(app, check_args);
   rubsim::SweepArgs sweep_args;
   rubsim::add_sweep_command(app, sweep_args);
   rubsim::RunUpArgs runup_args;
@@ -232,6 +309,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run_command(run_args);
     if (app.got_subcommand("modal")) return modal_command(modal_args);
+    if (app.got_subcommand("check")) return check_command(check_args);
     if (app.got_subcommand("sweep")) return rubsim::sweep_command(sweep_args);
     if (app.got_subcommand("runup")) return rubsim::runup_command(runup_args);
     if (rubsim::script_command_given(script_args)) return rubsim::script_command(script_args);

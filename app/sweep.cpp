@@ -372,6 +372,15 @@ SweepSpec read_sweep(const std::string& path, const std::string& output_override
   return parse_sweep(text, path, output_override);
 }
 
+bool is_sweep_text(const std::string& text) {
+  try {
+    const YAML::Node root = YAML::Load(text);
+    return root.IsMap() && root["base"] && root["parameters"];
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
 SweepSpec parse_sweep(const std::string& text, const std::string& source,
                       const std::string& output_override) {
   SweepSpec spec;

@@ -103,6 +103,10 @@ struct SweepCase {
 /// come with the base file's position.
 SweepSpec read_sweep(const std::string& path, const std::string& output_override = "");
 
+/// True when `text` is YAML with the top-level keys of a sweep file (`base` and `parameters`);
+/// false for anything else, a scenario or text that is not YAML (its reader then says why).
+bool is_sweep_text(const std::string& text);
+
 /// As read_sweep, from text; `source` names the file in messages and its folder resolves `base`.
 SweepSpec parse_sweep(const std::string& text, const std::string& source,
                       const std::string& output_override = "");

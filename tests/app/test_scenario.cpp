@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/scenario.h"
+#include "app/sweep.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/model_builder.h"
@@ -662,5 +663,43 @@ TEST_CASE("rubsim run: exit codes, output file and the stored scenario", "[app][
     std::string out;
     CHECK(rubsim_exit("--version", nullptr, &out) == 0);
     CHECK_THAT(out, StartsWith("rubsim "));
+  }
+}
+
+TEST_CASE("rubsim check: reads and builds without running, sweeps case by case", "[app][cli]") {
+  SECTION("a scenario: the model's sizes and the run's steps, no output file") {
+    const std::string scenario = kExamples + "rig12_500rpm_controlled.yaml";
+    const Model model = read_scenario(scenario);
+    std::string err, out;
+    CHECK(rubsim_exit("check \"" + scenario + "\"", &err, &out) == 0);
+    CHECK(err.empty());
+    CHECK_THAT(out, StartsWith(scenario + ": the model builds\n"));
+    CHECK_THAT(out, Contains("bodies " + std::to_string(model.bodies.size()) + " (nq " +
+                             std::to_string(model.nq) + ", nu " + std::to_string(model.nu) + ")"));
+    CHECK_THAT(out, Contains(std::to_string(model.n_rows) + " constraint rows"));
+    CHECK_THAT(out, Contains("controllers 'cascade' (T_c 0.0002 s, 2 steps)"));
+    CHECK_THAT(out, Contains(": 16000 steps; an output row every 2 steps (8001 rows)"));
+  }
+  SECTION("overrides as for run, and the first file that cannot be built exits with 1") {
+    std::string err, out;
+    CHECK(rubsim_exit("check \"" + kExamples + "bouncing_ball.yaml\" --dt 5e-5", &err, &out) == 0);
+    CHECK_THAT(out, Contains("dt 5e-05 s, t = 0 .. 3 s: 60000 steps"));
+    const std::string bad = output_file("bad_check.yaml");
+    write_file(bad, ball_with("    mass: 1.0", "    mass: -1.0"));
+    CHECK(rubsim_exit("check \"" + kExamples + "oscillator.yaml\" \"" + bad + "\"", &err, &out) ==
+          1);
+    CHECK_THAT(out, StartsWith(kExamples + "oscillator.yaml: the model builds"));
+    CHECK_THAT(err, StartsWith("rubsim: error: " + bad + ":5:5: planar body 'ball': mass must be "
+                               "> 0 kg, got -1 kg"));
+  }
+  SECTION("a sweep file: every case is built") {
+    const std::string sweep = kExamples + "studies/rig12_robustness.sweep.yaml";
+    const size_t cases = sweep_cases(read_sweep(sweep)).size();
+    REQUIRE(cases > 1);
+    std::string err, out;
+    CHECK(rubsim_exit("check \"" + sweep + "\"", &err, &out) == 0);
+    CHECK(out == sweep + ": sweep of " + std::to_string(cases) + " cases; every case builds\n");
+    CHECK(rubsim_exit("check \"" + sweep + "\" --dt 1e-5", &err) == 1);
+    CHECK_THAT(err, Contains("--t-end and --dt apply to scenario files, not to sweeps"));
   }
 }
