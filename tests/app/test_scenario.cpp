@@ -701,5 +701,13 @@ TEST_CASE("rubsim check: reads and builds without running, sweeps case by case",
     CHECK(out == sweep + ": sweep of " + std::to_string(cases) + " cases; every case builds\n");
     CHECK(rubsim_exit("check \"" + sweep + "\" --dt 1e-5", &err) == 1);
     CHECK_THAT(err, Contains("--t-end and --dt apply to scenario files, not to sweeps"));
+    // a case that cannot be built: named with its values, the error placed in the base file
+    const std::string bad = output_file("bad_case.sweep.yaml");
+    write_file(bad, "base: " + kExamples + "bouncing_ball.yaml\nparameters:\n"
+                    "  - {name: m, path: \"bodies[ball].mass\", values: [1.0, -2.0]}\n");
+    CHECK(rubsim_exit("check \"" + bad + "\"", &err) == 1);
+    CHECK_THAT(err, StartsWith("rubsim: error: " + bad + ": case_0001 (") &&
+                        Contains(kExamples + "bouncing_ball.yaml:") &&
+                        Contains("mass must be > 0 kg, got -2 kg"));
   }
 }
