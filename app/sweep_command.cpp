@@ -349,12 +349,21 @@ int runup_command(const RunUpArgs& args) {
   const RubSpec spec = parse_rub_spec(args.rub, "--rub");
   RunUpOptions options;
   options.bin_width = args.bin_width;
+  // The result files are the command's input: one that cannot be read, or lacks the rub's frames
+  // and contact, is bad input (exit 1), not a failed run.
+  auto read = [&spec](const std::string& file) {
+    try {
+      return rub_history_from_h5(file, spec);
+    } catch (const std::exception& e) {
+      throw ScenarioError(e.what());
+    }
+  };
   rotor::RubHistory up, down;
   if (args.files.size() == 1) {
-    std::tie(up, down) = split_at_top_speed(rub_history_from_h5(args.files[0], spec));
+    std::tie(up, down) = split_at_top_speed(read(args.files[0]));
   } else {
-    up = rub_history_from_h5(args.files[0], spec);
-    down = rub_history_from_h5(args.files[1], spec);
+    up = read(args.files[0]);
+    down = read(args.files[1]);
   }
   const RunUpAnalysis analysis = analyse_run_up(up, down, options);
   if (!args.quiet) std::cout << format_run_up(analysis);

@@ -11,6 +11,7 @@
 //     where the Jeffcott analysis puts them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 
 #include "app/rub_analysis.h"
 #include "app/scenario.h"
@@ -150,6 +151,16 @@ TEST_CASE("rub history from a result file equals the one recorded during the run
   CHECK_THROWS_WITH(
       rub_history_from_h5(run.output_path, model, spec),
       Catch::Matchers::Contains("rub: contact: unknown contact 'none'; contacts: rub"));
+  // `rubsim runup` on such a file, or on a file that is no HDF5: bad input (exit 1), one line
+  const std::string rub = "\"{disk_frame: disk, ring_frame: ring, contact: none, clearance: 1e-3}\"";
+  std::string err;
+  CHECK(shell(rubsim_exe() + " runup \"" + run.output_path + "\" --rub " + rub, nullptr, &err) == 1);
+  CHECK_THAT(err, Catch::Matchers::StartsWith("rubsim: error: ") &&
+                      Catch::Matchers::Contains("unknown contact 'none'"));
+  const std::string text = dir + "/not_hdf5.h5";
+  std::ofstream(text) << "not an HDF5 file\n";
+  CHECK(shell(rubsim_exe() + " runup \"" + text + "\" --rub " + rub, nullptr, &err) == 1);
+  CHECK_THAT(err, Catch::Matchers::StartsWith("rubsim: error: cannot open HDF5 file"));
 }
 
 TEST_CASE("run-up of a Jeffcott rotor through its critical speed: jumps and hysteresis",
