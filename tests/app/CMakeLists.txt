@@ -62,3 +62,9 @@ add_test(NAME app_script_commands
                  ${CMAKE_CURRENT_BINARY_DIR}/script_commands_out)
 set_tests_properties(app_script_commands PROPERTIES
                      FIXTURES_REQUIRED scripts_rub TIMEOUT 600 LABELS scripts)
+
+# `rubsim check` reads and builds every example scenario and every case of every study.
+file(GLOB rubsim_study_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/studies/*.yaml)
+add_test(NAME app_check_examples
+         COMMAND rubsim check ${rubsim_example_scenarios} ${rubsim_study_files})
+set_tests_properties(app_check_examples PROPERTIES TIMEOUT 120 LABELS example)
