@@ -379,8 +379,15 @@ TEST_CASE("rubsim sweep under mpirun -np 2: the same cases as six single runs, b
   const std::string sweep = setup_sweep(dir, sweep_2x3("base.yaml", 0.25));
   const std::string out = dir + "/out";
   std::string stdout_text, stderr_text;
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI's own start-up allocations (libmpi and its plugins) are never freed; LeakSanitizer
+  // reports them at exit. Not rubsim's: leak detection off for the MPI ranks only.
+  const std::string env = "ASAN_OPTIONS=detect_leaks=0 ";
+#else
+  const std::string env;
+#endif
   const int rc =
-      shell(std::string(RUBSIM_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+      shell(env + std::string(RUBSIM_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
                 rubsim_exe() + " sweep " + quoted(sweep) + " -o " + quoted(out),
             &stdout_text, &stderr_text);
   INFO(stderr_text);

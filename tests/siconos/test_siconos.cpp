@@ -22,6 +22,14 @@ using namespace rubsim;
 using namespace rubsim::peer;
 using rotor::RubState;
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under RUBSIM_SANITIZE: Siconos 4.4's object graph (simulation, systems, interactions) holds
+// itself by shared_ptr cycles, which LeakSanitizer reports at exit as indirect leaks only (no
+// rubsim allocation among them). Leak detection is off for this peer program alone; every other
+// sanitizer check stays on.
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+#endif
+
 namespace {
 
 constexpr double kG = 9.81;
