@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/format.h"
+
 namespace rubsim::control {
 
 PdGains pd_gains(const PolePair& p, double T_c, GainDesign design) {
@@ -15,7 +17,7 @@ PdGains pd_gains(const PolePair& p, double T_c, GainDesign design) {
     throw std::invalid_argument("real pole pair a +- b: needs a + b < 0 [1/s] (both stable), got a = " +
                                 std::to_string(p.a) + ", b = " + std::to_string(p.b));
   if (!(T_c > 0.0))
-    throw std::invalid_argument("pole design: T_c must be > 0 s, got " + std::to_string(T_c));
+    throw std::invalid_argument("pole design: T_c must be > 0 s, got " + num(T_c) + " s");
   PdGains g;
   if (design == GainDesign::kContinuous) {
     g.k0 = p.a * p.a + (p.real ? -1.0 : 1.0) * p.b * p.b;  // (C10), (C10a)

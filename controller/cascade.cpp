@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/model_builder.h"
+#include "engine/format.h"
 
 namespace rubsim::control {
 
@@ -30,9 +31,9 @@ void validate_model(const BearingModel& m, const std::string& who) {
   if (!(m.M.determinant() > 0.0) || !(m.M(0, 0) > 0.0))
     fail("mass matrix M must be positive definite");
   if (!(std::abs(m.J.determinant()) > 1e-12)) fail("Jacobian J must be invertible");
-  if (!(m.k_i_lin > 0.0)) fail("k_i_lin must be > 0 N/A, got " + std::to_string(m.k_i_lin));
-  if (!(m.i_max > 0.0)) fail("i_max must be > 0 A, got " + std::to_string(m.i_max));
-  if (!(m.stroke > 0.0)) fail("stroke must be > 0 m, got " + std::to_string(m.stroke));
+  if (!(m.k_i_lin > 0.0)) fail("k_i_lin must be > 0 N/A, got " + num(m.k_i_lin));
+  if (!(m.i_max > 0.0)) fail("i_max must be > 0 A, got " + num(m.i_max));
+  if (!(m.stroke > 0.0)) fail("stroke must be > 0 m, got " + num(m.stroke));
 }
 
 }  // namespace
@@ -40,7 +41,7 @@ void validate_model(const BearingModel& m, const std::string& who) {
 CascadeController::CascadeController(CascadeOptions options) : o_(std::move(options)) {
   const std::string who = "controller '" + o_.name + "'";
   if (!(o_.T_c > 0.0))
-    throw std::invalid_argument(who + ": T_c must be > 0 s, got " + std::to_string(o_.T_c));
+    throw std::invalid_argument(who + ": T_c must be > 0 s, got " + num(o_.T_c) + " s");
   validate_model(o_.model, who);
   if (o_.disturbance_feedforward && o_.law != ActuatorLaw::kFeedbackLinearisation)
     throw std::invalid_argument(who + ": disturbance_feedforward (C8a) needs feedback linearisation");
@@ -99,7 +100,7 @@ void CascadeController::validate(const Model& model, int ny, int nu, double peri
     throw ModelError(who + ": needs 2 output signals (i60, i61), got " + std::to_string(nu));
   if (std::abs(period - o_.T_c) > 1e-9 * o_.T_c)
     throw ModelError(who + ": period " + std::to_string(period) +
-                     " s differs from options T_c = " + std::to_string(o_.T_c) + " s");
+                     " s differs from options T_c = " + num(o_.T_c) + " s");
 }
 
 void CascadeController::sample(double t, const double* y, int ny, double* u, int nu,

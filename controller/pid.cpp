@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/format.h"
+
 namespace rubsim {
 
 double pid_update(const PidGains& g, double reference, double measurement, PidState& s,
@@ -20,7 +22,7 @@ double pid_update(const PidGains& g, double reference, double measurement, PidSt
 
 void validate(const PidGains& g, const char* owner) {
   auto fail = [&](const std::string& what) { throw std::invalid_argument(std::string(owner) + ": " + what); };
-  if (!(g.T_c > 0.0)) fail("sample period T_c must be > 0 s, got " + std::to_string(g.T_c) + " s");
+  if (!(g.T_c > 0.0)) fail("sample period T_c must be > 0 s, got " + num(g.T_c) + " s");
   if (!(g.v_max > 0.0)) fail("output limit must be > 0");
   if (!std::isfinite(g.K_P) || !std::isfinite(g.K_I) || !std::isfinite(g.K_D))
     fail("gains must be finite");

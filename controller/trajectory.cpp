@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "controller/filters.h"
+#include "engine/format.h"
 
 namespace rubsim::control {
 
@@ -24,7 +25,7 @@ const char* to_string(Phase phase) {
 
 void validate(const TrajectoryParams& p, const std::string& owner) {
   auto fail = [&](const std::string& what, double v) {
-    throw std::invalid_argument(owner + ": " + what + ", got " + std::to_string(v));
+    throw std::invalid_argument(owner + ": " + what + ", got " + num(v));
   };
   if (!(p.delta0 > 0.0)) fail("clearance delta0 must be > 0 m", p.delta0);
   if (!(p.r_limit > 0.0 && p.r_limit < p.delta0))

@@ -7,6 +7,7 @@
 #include "elements/signal_force.h"
 #include "engine/control.h"
 #include "engine/data.h"
+#include "engine/format.h"
 #include "engine/stages.h"
 
 namespace rubsim::rotor {
@@ -97,7 +98,7 @@ LinearRotor with_drive(const LinearRotor& linear, const DriveParameters& p) {
   auto positive = [&](double x, const char* what, bool strict) {
     if (!std::isfinite(x) || (strict ? !(x > 0.0) : !(x >= 0.0)))
       throw std::invalid_argument(who + ": " + what + " must be " + (strict ? "> 0" : ">= 0") +
-                                  ", got " + std::to_string(x));
+                                  ", got " + num(x));
   };
   positive(p.J_M, "motor inertia J_M [kg m^2]", true);
   positive(p.c_K, "coupling stiffness c_K [N m/rad]", false);

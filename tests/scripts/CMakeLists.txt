@@ -67,3 +67,11 @@ add_test(NAME scripts_fuzz_detects_a_crash
                  --work ${scripts_out}/fuzz_crash ${PROJECT_SOURCE_DIR}/examples/oscillator.yaml)
 set_tests_properties(scripts_fuzz_detects_a_crash PROPERTIES WILL_FAIL TRUE TIMEOUT 60
                      LABELS scripts)
+# The same for sweep files, through `rubsim check` (which builds every case): every second value
+# of the studies' sweep files (the full campaign, 1553 mutants, found nothing).
+file(GLOB rubsim_sweep_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/studies/*.sweep.yaml)
+add_test(NAME scripts_fuzz_sweeps
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/fuzz_scenarios.py
+                 --rubsim $<TARGET_FILE:rubsim> --command check --every 2
+                 --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
+set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
