@@ -204,15 +204,11 @@ int check_command(const CheckArgs& args) {
       const rubsim::SweepSpec spec = rubsim::parse_sweep(text, file);
       const std::vector<rubsim::SweepCase> cases = rubsim::sweep_cases(spec);
       for (const rubsim::SweepCase& c : cases) {
-        // As `rubsim sweep` builds a case (app/sweep.h run_case): the base file's positions.
-        const std::string which = file + ": " + rubsim::case_name(c.index) + " (" + c.label + "): ";
         try {
-          const rubsim::Model model = rubsim::parse_scenario(c.scenario, spec.base_path);
-          if (model.output_every <= 0)
-            throw InputError("options: output_interval [s]: is 0; a sweep case needs its output");
-          (void)rubsim::make_data(model);
+          (void)rubsim::make_data(rubsim::case_model(spec, c));  // as `rubsim sweep` builds it
         } catch (const std::exception& e) {
-          throw InputError(which + e.what());
+          throw InputError(file + ": " + rubsim::case_name(c.index) + " (" + c.label + "): " +
+                           e.what());
         }
       }
       std::cout << file << ": sweep of " << cases.size() << " cases; every case builds\n";

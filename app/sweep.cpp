@@ -677,6 +677,13 @@ std::vector<std::optional<CaseResult>> read_records(const SweepSpec& spec,
   return out;
 }
 
+Model case_model(const SweepSpec& spec, const SweepCase& c) {
+  Model model = parse_scenario(c.scenario, spec.base_path);
+  if (model.output_every <= 0)
+    throw ScenarioError("options: output_interval [s]: is 0; a sweep case needs its output");
+  return model;
+}
+
 CaseResult run_case(const SweepSpec& spec, const SweepCase& c) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -696,13 +703,10 @@ CaseResult run_case(const SweepSpec& spec, const SweepCase& c) {
     std::error_code ec;
     fs::create_directories(cases_dir(spec), ec);
     write_atomically(case_scenario_path(spec, c.index), c.scenario);
-    model.emplace(parse_scenario(c.scenario, spec.base_path));
+    model.emplace(case_model(spec, c));
   } catch (const std::exception& e) {
     return finish(CaseStatus::kBadInput, e.what());
   }
-  if (model->output_every <= 0)
-    return finish(CaseStatus::kBadInput,
-                  "options: output_interval [s]: is 0; a sweep case needs its output");
   try {
     Data data = make_data(*model);
     RunOptions run;

@@ -153,6 +153,10 @@ void prepare_output(const SweepSpec& spec, const std::vector<SweepCase>& cases);
 std::vector<std::optional<CaseResult>> read_records(const SweepSpec& spec,
                                                     const std::vector<SweepCase>& cases);
 
+/// The case's Model, built from its scenario text with the base file's positions in messages;
+/// throws ScenarioError / ModelError for a case the sweep cannot run (also: no output interval).
+Model case_model(const SweepSpec& spec, const SweepCase& c);
+
 /// Runs one case: builds its own Model from the case's scenario text (parse_scenario) and its own
 /// Data, simulates into case_NNNN.h5.part, analyses the file (rub_history_from_h5, rub_figures),
 /// renames it to case_NNNN.h5. Never throws for a failing case: the failure is the status
