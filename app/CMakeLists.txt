@@ -2,7 +2,7 @@
 # analysis of `rubsim modal`), the parameter studies (sweep files, rub analysis of result files,
 # run-up / run-down; `rubsim sweep`, `rubsim runup`) and the `rubsim` command-line program.
 add_library(rubsim_app_lib scenario.cpp rotor_scenario.cpp modal_command.cpp rub_analysis.cpp
-            sweep.cpp)
+            sweep.cpp interrupt.cpp)
 target_link_libraries(rubsim_app_lib PUBLIC rubsim_engine rubsim_rotor rubsim_rotor_element
                       PRIVATE yaml-cpp rubsim_hdf5 rubsim_flags)
 

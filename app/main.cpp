@@ -11,7 +11,8 @@
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
 // (solver failure under policy `stop`, non-finite state, output trouble during the run; for
-// `sweep`: a case failed, the summary says which).
+// `sweep`: a case failed, the summary says which); 130 / 143 interrupted by SIGINT / SIGTERM
+// (`run`, `sweep`: the file closed with the rows so far, app/interrupt.h).
 // Errors are one line on stderr, "rubsim: error: ...".
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -27,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "app/interrupt.h"
 #include "app/modal_command.h"
 #include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
@@ -38,6 +40,7 @@
 #include "engine/format.h"
 #include "engine/model_builder.h"
 #include "engine/simulate.h"
+#include "rotor/rub_observer.h"
 
 #ifndef RUBSIM_VERSION
 #define RUBSIM_VERSION "unknown"
@@ -117,11 +120,12 @@ int run_command(const RunArgs& args) {
     std::ofstream probe(output, std::ios::app | std::ios::binary);
     if (!probe) throw InputError("cannot write the output file '" + output + "'");
   }
-  // Rotor-ring models: rub state per revolution into observers/rub_state and the summary.
-  rubsim::RunRubAnalysis rub(model);
+  // Rotor-ring models: the rub-state observer (observers/rub_state) and the summary.
+  rubsim::Data data = rubsim::make_data(model);
+  const bool rub = rubsim::rotor::find_rub_state(model, data) != nullptr;
   rubsim::rotor::RubHistory twin_history;  // --twin: read (and refused as bad input) before the run
   if (!args.twin.empty()) {
-    if (!rub.active()) throw InputError("--twin: the scenario has no rotor-ring rub contact");
+    if (!rub) throw InputError("--twin: the scenario has no rotor-ring rub contact");
     if (!writes) throw InputError("--twin: the run writes no output (output_interval: 0)");
     try {
       twin_history = rubsim::rotor_phase_from_h5(args.twin);
@@ -129,14 +133,15 @@ int run_command(const RunArgs& args) {
       throw InputError(std::string("--twin: ") + e.what());
     }
   }
-  rubsim::Data data = rubsim::make_data(model);
   rubsim::RunOptions run;
   run.output_path = writes ? output : "";
   run.progress = !args.quiet;
-  if (rub.active()) run.observer = rub.observer(run.observer);
+  run.stop = rubsim::install_interrupt_handlers();
   const rubsim::RunSummary summary = rubsim::simulate(model, data, run);
-  const std::string rub_summary = rub.finish(writes ? output : "");
-  const std::string twin = args.twin.empty() ? "" : twin_lines(args, twin_history, output);
+  const std::string rub_summary = rubsim::run_rub_summary(model, data);
+  const std::string twin = args.twin.empty() || summary.interrupted
+                               ? ""
+                               : twin_lines(args, twin_history, output);
   if (!args.quiet) {
     std::string controllers;
     for (size_t c = 0; c < model.controllers.size(); ++c)
@@ -144,6 +149,18 @@ int run_command(const RunArgs& args) {
     std::cout << rubsim::format_summary(summary) << rub_summary << controllers << twin
               << "output:                "
               << (writes ? output : "none (output_interval: 0)") << "\n";
+  }
+  if (summary.interrupted) {
+    std::ostringstream m;
+    m << "rubsim: interrupted at t = " << rubsim::num(summary.t_end) << " s (" << summary.steps
+      << " steps); ";
+    if (writes)
+      m << "file complete up to t = " << rubsim::num(summary.t_last_row) << " s: " << output;
+    else
+      m << "no output file";
+    std::cout << std::flush;
+    std::cerr << m.str() << std::endl;
+    return rubsim::interrupt_exit_code();
   }
   return kExitOk;
 }

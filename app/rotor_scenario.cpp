@@ -1,6 +1,5 @@
 #include "app/rotor_scenario.h"
 
-#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,12 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -22,6 +18,7 @@
 
 #include "app/scenario_yaml.h"
 #include "rotor/rigs.h"
+#include "rotor/rub_observer.h"
 #include "rotor/rub_scenarios.h"
 
 namespace rubsim {
@@ -613,176 +610,6 @@ RotorScenario read_rotor_scenario(const std::string& path) {
 
 namespace rubsim {
 
-namespace {
-
-/// Owns one HDF5 identifier (closed with `closer`).
-struct H5Id {
-  hid_t id = H5I_INVALID_HID;
-  herr_t (*closer)(hid_t) = nullptr;
-  H5Id(hid_t i, herr_t (*c)(hid_t)) : id(i), closer(c) {}
-  ~H5Id() {
-    if (id >= 0 && closer) closer(id);
-  }
-  H5Id(const H5Id&) = delete;
-  H5Id& operator=(const H5Id&) = delete;
-};
-
-[[noreturn]] void h5_fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error("rub state output '" + path + "': " + what);
-}
-
-/// A variable-length UTF-8 string type.
-hid_t utf8_type() {
-  const hid_t t = H5Tcopy(H5T_C_S1);
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  return t;
-}
-
-void string_attribute(const std::string& path, hid_t object, const std::string& name,
-                      const std::string& value) {
-  H5Id type(utf8_type(), H5Tclose);
-  H5Id space(H5Screate(H5S_SCALAR), H5Sclose);
-  H5Id attr(H5Acreate2(object, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
-            H5Aclose);
-  const char* p = value.c_str();
-  if (attr.id < 0 || H5Awrite(attr.id, type.id, &p) < 0) h5_fail(path, "attribute " + name);
-}
-
-void string_array_attribute(const std::string& path, hid_t object, const std::string& name,
-                            const std::vector<std::string>& values) {
-  H5Id type(utf8_type(), H5Tclose);
-  const hsize_t n = values.size();
-  H5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  H5Id attr(H5Acreate2(object, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
-            H5Aclose);
-  std::vector<const char*> p;
-  for (const std::string& v : values) p.push_back(v.c_str());
-  if (attr.id < 0 || H5Awrite(attr.id, type.id, p.data()) < 0)
-    h5_fail(path, "attribute " + name);
-}
-
-/// Creates `group` (intermediate groups must exist) with its Description and the dataset `data`
-/// of `nrows` x labels.size() doubles, chunked, unlimited rows, as H2-H4; the rows come from
-/// `source` (row-major, up to its max_rows per call), written block by block.
-hid_t write_series(const std::string& path, hid_t file, const std::string& group,
-                   const std::string& description, const std::vector<std::string>& labels,
-                   hsize_t nrows, const std::function<std::size_t(double*, std::size_t)>& source) {
-  H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
-  H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-  const hid_t g = H5Gcreate2(file, group.c_str(), H5P_DEFAULT, gcpl.id, H5P_DEFAULT);
-  if (g < 0) h5_fail(path, "cannot create group '" + group + "' (does it exist already?)");
-  string_attribute(path, g, "Description", description);
-  const hsize_t ncols = labels.size();
-  const hsize_t dims[2] = {nrows, ncols}, maxdims[2] = {H5S_UNLIMITED, ncols};
-  H5Id space(H5Screate_simple(2, dims, maxdims), H5Sclose);
-  H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  const hsize_t chunk_rows = std::max<hsize_t>(1, std::min<hsize_t>(nrows, 1024));
-  const hsize_t chunk[2] = {chunk_rows, ncols};
-  H5Pset_chunk(dcpl.id, 2, chunk);
-  H5Id data(H5Dcreate2(g, "data", H5T_IEEE_F64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
-            H5Dclose);
-  if (data.id < 0) h5_fail(path, group + "/data: cannot create");
-  // One chunk of rows at a time: the memory does not grow with the rows.
-  std::vector<double> block(static_cast<std::size_t>(chunk_rows * ncols));
-  for (hsize_t row = 0; row < nrows;) {
-    const hsize_t want = std::min(chunk_rows, nrows - row);
-    const hsize_t got = source(block.data(), static_cast<std::size_t>(want));
-    if (got == 0 || got > want)
-      h5_fail(path, group + "/data: the rows ended after " + std::to_string(row) + " of " +
-                        std::to_string(nrows));
-    const hsize_t start[2] = {row, 0}, count[2] = {got, ncols};
-    H5Id file_space(H5Dget_space(data.id), H5Sclose);
-    H5Id memory(H5Screate_simple(2, count, nullptr), H5Sclose);
-    if (H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
-        H5Dwrite(data.id, H5T_NATIVE_DOUBLE, memory.id, file_space.id, H5P_DEFAULT,
-                 block.data()) < 0)
-      h5_fail(path, group + "/data: cannot write");
-    row += got;
-  }
-  string_array_attribute(path, data.id, "Column Label", labels);
-  string_attribute(path, data.id, "Description", description);
-  return g;
-}
-
-}  // namespace
-
-void write_rub_state(const std::string& path, double delta0,
-                     const std::vector<rotor::RevolutionStats>& revolutions, std::size_t samples,
-                     const std::function<std::size_t(double*, std::size_t)>& phase_rows) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  H5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_libver_bounds(fapl.id, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
-  H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.id), H5Fclose);
-  if (file.id < 0) h5_fail(path, "cannot open the file for writing");
-  if (H5Lexists(file.id, "observers", H5P_DEFAULT) <= 0) {
-    H5Id gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
-    H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-    H5Id g(H5Gcreate2(file.id, "observers", H5P_DEFAULT, gcpl.id, H5P_DEFAULT), H5Gclose);
-    if (g.id < 0) h5_fail(path, "cannot create group 'observers'");
-    string_attribute(path, g.id, "Description", "derived quantities");
-  }
-  // (RS4) one row per complete revolution.
-  {
-    std::size_t next = 0;
-    auto rows = [&](double* out, std::size_t max_rows) {
-      std::size_t n = 0;
-      for (; n < max_rows && next < revolutions.size(); ++n, ++next) {
-        const rotor::RevolutionStats& r = revolutions[next];
-        const double row[] = {r.t_begin, r.t_end, static_cast<double>(r.state), r.contact_fraction,
-                              static_cast<double>(r.impacts), r.whirl_ratio, r.peak_force,
-                              r.mean_force, r.max_radius};
-        std::copy(std::begin(row), std::end(row), out + 9 * n);
-      }
-      return n;
-    };
-    H5Id g(write_series(path, file.id, "observers/rub_state",
-                        "rub state per revolution (rotor/rub_state.h RS1-RS10): state codes in "
-                        "`State Names`",
-                        {"time", "t_end [s]", "state [-]", "contact fraction [-]", "impacts [-]",
-                         "whirl ratio [-]", "peak force la_N [N]", "mean force la_N [N]",
-                         "max orbit radius [m]"},
-                        revolutions.size(), rows),
-           H5Gclose);
-    std::vector<std::string> names;
-    for (int k = 0; k < rotor::kRubStateCount; ++k)
-      names.push_back(rotor::to_string(static_cast<rotor::RubState>(k)));
-    string_array_attribute(path, g.id, "State Names", names);
-    string_attribute(path, g.id, "clearance [m]", std::to_string(delta0));
-  }
-  // (RS1) the rotor centre's phase angle at every sample [T Fig. 2.22 b].
-  H5Id g(write_series(path, file.id, "observers/rotor_phase",
-                      "rotor centre relative to the ring centre and its phase angle psi "
-                      "[T Fig. 2.22 b], spin angle gamma, rub contact force",
-                      {"time", "x [m]", "y [m]", "psi [rad]", "psi unwrapped [rad]",
-                       "gamma [rad]", "la_N (contact force) [N]", "contact [-]"},
-                      samples, phase_rows),
-         H5Gclose);
-}
-
-void write_rub_state(const std::string& path, const rotor::RubHistory& history,
-                     const rotor::RubClassification& c) {
-  std::size_t next = 0;
-  auto rows = [&](double* out, std::size_t max_rows) {
-    std::size_t n = 0;
-    for (; n < max_rows && next < history.t.size(); ++n, ++next) {
-      const std::size_t k = next;
-      const double row[] = {
-          history.t[k],
-          history.x[k],
-          history.y[k],
-          c.phase.empty() ? 0.0 : c.phase[k],
-          c.phase_unwrapped.empty() ? 0.0 : c.phase_unwrapped[k],
-          c.gamma.empty() ? 0.0 : c.gamma[k],
-          history.la_N.empty() ? 0.0 : history.la_N[k],
-          history.contact.empty() ? 0.0 : static_cast<double>(history.contact[k])};
-      std::copy(std::begin(row), std::end(row), out + 8 * n);
-    }
-    return n;
-  };
-  write_rub_state(path, history.delta0, c.revolutions, history.t.size(), rows);
-}
-
 std::string format_run_rub_summary(const rotor::RubClassification& c, double delta0) {
   std::ostringstream s;
   std::size_t first = 0;
@@ -814,94 +641,11 @@ std::string format_run_rub_summary(const rotor::RubClassification& c, double del
   return s.str();
 }
 
-/// The online state of a RunRubAnalysis: the classifier and the spool of observers/rotor_phase
-/// rows (an anonymous temporary file, written in blocks; read back block by block by finish()).
-struct RunRubAnalysis::Stream {
-  static constexpr std::size_t kColumns = 8;    // observers/rotor_phase
-  static constexpr std::size_t kBlockRows = 1024;
-  explicit Stream(double delta0) {
-    try {
-      classifier.emplace(delta0);
-    } catch (const std::invalid_argument& e) {
-      error = e.what();  // reported by finish(), as every classification error
-    }
-  }
-  ~Stream() {
-    if (spool) std::fclose(spool);
-  }
-  Stream(const Stream&) = delete;
-  Stream& operator=(const Stream&) = delete;
-
-  std::optional<rotor::RubClassifier> classifier;  // empty: bad clearance (error)
-  std::size_t samples = 0;      // observed (also after a classification error)
-  std::string error;            // the classification's first error ("" while fine)
-  std::FILE* spool = nullptr;   // the rows spooled so far (created by the first flush)
-  std::vector<double> block;    // rows not yet spooled, at most kBlockRows
-  bool spool_failed = false;
-
-  void flush() {
-    if (block.empty() || spool_failed) return;
-    if (!spool) spool = std::tmpfile();
-    if (!spool || std::fwrite(block.data(), sizeof(double), block.size(), spool) != block.size())
-      spool_failed = true;
-    block.clear();
-  }
-  void observe(const rotor::RubSample& s) {
-    ++samples;
-    if (!error.empty()) return;
-    try {
-      classifier->push(s.t, s.x, s.y, s.gamma, s.contact, s.la_N);
-    } catch (const std::invalid_argument& e) {
-      error = e.what();
-      return;
-    }
-    const double row[kColumns] = {s.t,
-                                  s.x,
-                                  s.y,
-                                  classifier->phase(),
-                                  classifier->phase_unwrapped(),
-                                  classifier->gamma(),
-                                  s.la_N,
-                                  s.contact ? 1.0 : 0.0};
-    if (block.capacity() == 0) block.reserve(kBlockRows * kColumns);
-    block.insert(block.end(), std::begin(row), std::end(row));
-    if (block.size() == kBlockRows * kColumns) flush();
-  }
-};
-
-RunRubAnalysis::RunRubAnalysis(const Model& model) {
-  active_ = rotor::find_rub_recipe(model, recipe_);
-  if (active_) stream_ = std::make_shared<Stream>(recipe_.delta0);
-}
-
-std::size_t RunRubAnalysis::samples() const { return stream_ ? stream_->samples : 0; }
-
-std::function<void(const Model&, const Data&)> RunRubAnalysis::observer(
-    std::function<void(const Model&, const Data&)> next) {
-  return [stream = stream_, recipe = recipe_, next](const Model& m, const Data& d) {
-    if (stream) stream->observe(rotor::rub_sample(m, d, recipe));
-    if (next) next(m, d);
-  };
-}
-
-std::string RunRubAnalysis::finish(const std::string& h5_path) {
-  if (!active_ || stream_->samples < 2) return "";
-  Stream& s = *stream_;
-  if (!s.error.empty())
-    return std::string("rub state:             not classified: ") + s.error + "\n";
-  classification_ = s.classifier->result();
-  if (!h5_path.empty()) {
-    s.flush();
-    if (s.spool_failed || (s.spool && std::fseek(s.spool, 0, SEEK_SET) != 0))
-      throw std::runtime_error(h5_path + ": observers/rotor_phase: cannot spool the rows to a "
-                               "temporary file: " + std::strerror(errno));
-    const std::size_t rows = s.classifier->samples();
-    auto read = [&s](double* out, std::size_t max_rows) {
-      return std::fread(out, sizeof(double) * Stream::kColumns, max_rows, s.spool);
-    };
-    write_rub_state(h5_path, recipe_.delta0, classification_.revolutions, rows, read);
-  }
-  return format_run_rub_summary(classification_, recipe_.delta0);
+std::string run_rub_summary(const Model& model, const Data& data) {
+  const rotor::RubStateObserver::State* s = rotor::find_rub_state(model, data);
+  if (s == nullptr || s->samples < 2) return "";
+  if (!s->error.empty()) return "rub state:             not classified: " + s->error + "\n";
+  return format_run_rub_summary(s->classifier->result(), s->recipe.delta0);
 }
 
 }  // namespace rubsim

@@ -18,6 +18,7 @@
 #include "app/scenario_yaml.h"
 #include "engine/model_builder.h"
 #include "rotor/rotor_element.h"
+#include "rotor/rub_observer.h"
 #include "rotor/rub_scenarios.h"
 
 namespace rubsim {
@@ -66,6 +67,9 @@ class ScenarioReader {
     for_each(top, "joints", [&](const MapReader& m) { read_joint(m); });
     for_each(top, "contacts", [&](const MapReader& m) { read_contact(m); });
     builder_.set_description(text_);
+    // The rub state of rotor-ring models (observers/rub_state, observers/rotor_phase); it does
+    // not apply to a model without a rub contact.
+    builder_.add_observer(std::make_shared<rotor::RubStateObserver>());
     try {
       return builder_.build();
     } catch (const std::invalid_argument& e) {  // ModelError and time-function errors

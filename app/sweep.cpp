@@ -1,6 +1,5 @@
 #include "app/sweep.h"
 
-#include <hdf5.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include "app/scenario.h"
 #include "app/scenario_yaml.h"
 #include "engine/data.h"
+#include "engine/h5_series.h"
 #include "engine/model_builder.h"
 #include "engine/simulate.h"
 
@@ -357,6 +357,8 @@ const char* to_string(CaseStatus s) {
       return "bad-input";
     case CaseStatus::kAnalysisFailed:
       return "analysis-failed";
+    case CaseStatus::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -684,7 +686,8 @@ Model case_model(const SweepSpec& spec, const SweepCase& c) {
   return model;
 }
 
-CaseResult run_case(const SweepSpec& spec, const SweepCase& c) {
+CaseResult run_case(const SweepSpec& spec, const SweepCase& c,
+                    const volatile std::sig_atomic_t* stop) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   CaseResult r;
@@ -710,12 +713,14 @@ CaseResult run_case(const SweepSpec& spec, const SweepCase& c) {
   try {
     Data data = make_data(*model);
     RunOptions run;
-    run.output_path = part;
-    // The same output as `rubsim run`: the rub state of rotor-ring models (observers/rub_state).
-    RunRubAnalysis rub(*model);
-    if (rub.active()) run.observer = rub.observer();
+    run.output_path = part;  // with the rub state of rotor-ring models, as `rubsim run`
+    run.stop = stop;
     const RunSummary s = simulate(*model, data, run);
-    rub.finish(part);
+    if (s.interrupted) {
+      std::error_code ec;
+      fs::remove(part, ec);
+      return finish(CaseStatus::kInterrupted, "interrupted at t = " + shortest(s.t_end) + " s");
+    }
     r.steps = s.steps;
     r.nonconverged_steps = s.nonconverged_steps;
     r.max_penetration = s.max_penetration;
@@ -827,7 +832,8 @@ CaseResult decode_result(const SweepSpec& spec, const std::string& text,
   const std::string& status = get("status");
   bool known = false;
   for (CaseStatus s :
-       {CaseStatus::kOk, CaseStatus::kFailed, CaseStatus::kBadInput, CaseStatus::kAnalysisFailed})
+       {CaseStatus::kOk, CaseStatus::kFailed, CaseStatus::kBadInput, CaseStatus::kAnalysisFailed,
+        CaseStatus::kInterrupted})
     if (status == to_string(s)) {
       r.status = s;
       known = true;
@@ -992,107 +998,6 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-/// Minimal HDF5 writer for the summary: 1-D datasets and string attributes.
-class SummaryFile {
- public:
-  explicit SummaryFile(const std::string& path) : path_(path) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot create '" + path + "'");
-  }
-  ~SummaryFile() { close(); }
-  SummaryFile(const SummaryFile&) = delete;
-  SummaryFile& operator=(const SummaryFile&) = delete;
-
-  hid_t group(const std::string& name) {
-    const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    check(g, "group " + name);
-    groups_.push_back(g);
-    return g;
-  }
-  void numbers(hid_t where, const std::string& name, const std::vector<double>& v, bool integer) {
-    const hsize_t n = v.size();
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t d = H5Dcreate2(where, name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space,
-                               H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    check(d, "dataset " + name);
-    herr_t status;
-    if (integer) {
-      std::vector<long long> iv;
-      for (double x : v) iv.push_back(static_cast<long long>(std::llround(x)));
-      status = H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, iv.data());
-    } else {
-      status = H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    }
-    H5Sclose(space);
-    check(status, "dataset " + name);
-    datasets_.push_back(d);
-    last_ = d;
-  }
-  void texts(hid_t where, const std::string& name, const std::vector<std::string>& v) {
-    const hsize_t n = v.size();
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t type = string_type();
-    const hid_t d =
-        H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    check(d, "dataset " + name);
-    std::vector<const char*> p;
-    for (const std::string& s : v) p.push_back(s.c_str());
-    const herr_t status = H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data());
-    H5Tclose(type);
-    H5Sclose(space);
-    check(status, "dataset " + name);
-    datasets_.push_back(d);
-    last_ = d;
-  }
-  /// A string attribute on `where` (or a 1-D string array with `array`).
-  void attribute(hid_t where, const std::string& name, const std::vector<std::string>& v,
-                 bool array) {
-    const hsize_t n = v.size();
-    const hid_t space = array ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_SCALAR);
-    const hid_t type = string_type();
-    const hid_t a = H5Acreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-    check(a, "attribute " + name);
-    std::vector<const char*> p;
-    for (const std::string& s : v) p.push_back(s.c_str());
-    const herr_t status = H5Awrite(a, type, p.data());
-    H5Aclose(a);
-    H5Tclose(type);
-    H5Sclose(space);
-    check(status, "attribute " + name);
-  }
-  void attribute(hid_t where, const std::string& name, const std::string& v) {
-    attribute(where, name, {v}, false);
-  }
-  hid_t root() const { return file_; }
-  hid_t last() const { return last_; }
-  void close() {
-    for (hid_t d : datasets_) H5Dclose(d);
-    for (hid_t g : groups_) H5Gclose(g);
-    datasets_.clear();
-    groups_.clear();
-    if (file_ >= 0 && H5Fclose(file_) < 0) {
-      file_ = -1;
-      throw std::runtime_error("cannot close '" + path_ + "'");
-    }
-    file_ = -1;
-  }
-
- private:
-  static hid_t string_type() {
-    const hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, H5T_VARIABLE);
-    H5Tset_cset(t, H5T_CSET_UTF8);
-    return t;
-  }
-  void check(long long status, const std::string& what) const {
-    if (status < 0) throw std::runtime_error("'" + path_ + "': cannot write " + what);
-  }
-  std::string path_;
-  hid_t file_ = -1, last_ = -1;
-  std::vector<hid_t> datasets_, groups_;
-};
-
 }  // namespace
 
 void write_summary(const SweepSpec& spec, const std::vector<SweepCase>& cases,
@@ -1119,37 +1024,42 @@ void write_summary(const SweepSpec& spec, const std::vector<SweepCase>& cases,
   // HDF5: /summary/<column> 1-D datasets in case order, with `unit` and `Description`.
   const std::string path = (fs::path(spec.output) / "summary.h5").string(), tmp = path + ".tmp";
   {
-    SummaryFile f(tmp);
-    f.attribute(f.root(), "Description", "rubsim sweep summary: one row per case (docs/sweeps.md)");
-    f.attribute(f.root(), "sweep", spec.text);
-    f.attribute(f.root(), "sweep file", spec.path);
-    f.attribute(f.root(), "base scenario", spec.base_text);
-    f.attribute(f.root(), "combine", spec.combine == SweepSpec::Combine::kZip ? "zip" : "grid");
+    H5Writer f(tmp);  // the one HDF5 writer (engine/h5_series.h (H6) columns)
+    f.set_attribute("", "Description", "rubsim sweep summary: one row per case (docs/sweeps.md)");
+    f.set_attribute("", "sweep", spec.text);
+    f.set_attribute("", "sweep file", spec.path);
+    f.set_attribute("", "base scenario", spec.base_text);
+    f.set_attribute("", "combine", spec.combine == SweepSpec::Combine::kZip ? "zip" : "grid");
     Strings params, labels;
     for (const SweepParameter& p : spec.parameters) params.push_back(p.name);
     for (const SweepCase& c : cases) labels.push_back(c.label);
-    f.attribute(f.root(), "parameters", params, true);
-    const hid_t g = f.group("summary");
+    f.set_string_array_attribute("", "parameters", params);
+    f.create_group("summary", "one dataset per column, element k = case k");
     Strings order;
     for (const Column& c : cols) {
       order.push_back(c.name);
-      if (c.is_text)
-        f.texts(g, c.name, c.texts);
-      else
-        f.numbers(g, c.name, c.numbers, c.is_integer);
-      f.attribute(f.last(), "Description", c.description);
-      if (!c.unit.empty()) f.attribute(f.last(), "unit", c.unit);
+      const std::string name = "summary/" + c.name;
+      if (c.is_text) {
+        f.write_column(name, c.texts);
+      } else if (c.is_integer) {
+        std::vector<std::int64_t> integers;
+        for (double x : c.numbers) integers.push_back(static_cast<std::int64_t>(std::llround(x)));
+        f.write_column(name, integers);
+      } else {
+        f.write_column(name, c.numbers);
+      }
+      f.set_attribute(name, "Description", c.description);
+      if (!c.unit.empty()) f.set_attribute(name, "unit", c.unit);
       if (c.name == "dominant_state_code" || c.name == "final_state_code") {
         Strings names;
         for (int s = 0; s < rotor::kRubStateCount; ++s)
           names.push_back(rotor::to_string(static_cast<rotor::RubState>(s)));
-        f.attribute(f.last(), "State Names", names, true);
+        f.set_string_array_attribute(name, "State Names", names);
       }
     }
-    f.attribute(g, "columns", order, true);
-    f.attribute(g, "Description", "one dataset per column, element k = case k");
-    f.texts(g, "label", labels);
-    f.attribute(f.last(), "Description", "the case's parameter values");
+    f.set_string_array_attribute("summary", "columns", order);
+    f.write_column("summary/label", labels);
+    f.set_attribute("summary/label", "Description", "the case's parameter values");
     f.close();
   }
   std::error_code ec;
@@ -1158,10 +1068,6 @@ void write_summary(const SweepSpec& spec, const std::vector<SweepCase>& cases,
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
 }
 
-bool hdf5_thread_safe() {
-  hbool_t safe = 0;
-  if (H5is_library_threadsafe(&safe) < 0) return false;
-  return safe != 0;
-}
+bool hdf5_thread_safe() { return h5_library_thread_safe(); }
 
 }  // namespace rubsim

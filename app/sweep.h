@@ -29,6 +29,8 @@
 //   summary.csv, summary.h5    one row per case in case order, written when every case is done
 #pragma once
 
+#include <csignal>
+
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -119,8 +121,9 @@ RubSpec parse_rub_spec(const std::string& text, const std::string& source);
 /// (W1), (W2), (W4) every case of the sweep, in case order.
 std::vector<SweepCase> sweep_cases(const SweepSpec& spec);
 
-/// Status of a finished case.
-enum class CaseStatus { kOk, kFailed, kBadInput, kAnalysisFailed };
+/// Status of a finished case; kInterrupted: stopped by a signal (app/interrupt.h), never
+/// recorded, so that the sweep runs the case again when it resumes.
+enum class CaseStatus { kOk, kFailed, kBadInput, kAnalysisFailed, kInterrupted };
 const char* to_string(CaseStatus status);
 
 /// The summary row of one case (what cases/case_NNNN.done records).
@@ -163,7 +166,10 @@ Model case_model(const SweepSpec& spec, const SweepCase& c);
 /// (kBadInput: the case's scenario or model is refused; kFailed: the run failed; kAnalysisFailed:
 /// the rub analysis failed). Writes no record (write_record does). Thread-safe: cases may run
 /// concurrently in threads of one process (needs a thread-safe HDF5, hdf5_thread_safe()).
-CaseResult run_case(const SweepSpec& spec, const SweepCase& c);
+/// `stop` (RunOptions::stop): a nonzero flag ends the run after its step; the case is then
+/// kInterrupted and its partial file case_NNNN.h5.part is removed.
+CaseResult run_case(const SweepSpec& spec, const SweepCase& c,
+                    const volatile std::sig_atomic_t* stop = nullptr);
 
 /// Writes the case's record atomically (a temporary file, flushed, then renamed).
 void write_record(const SweepSpec& spec, const CaseResult& result);

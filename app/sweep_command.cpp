@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/interrupt.h"
 #include "app/rub_analysis.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
@@ -98,6 +99,18 @@ int finish(const SweepSpec& spec, const std::vector<SweepCase>& cases,
   return failed == 0 ? 0 : 2;
 }
 
+/// The end of an interrupted sweep: what is recorded, how to resume; the exit code 130 / 143.
+int interrupted(const SweepSpec& spec, const std::vector<SweepCase>& cases,
+                const std::vector<std::optional<CaseResult>>& records) {
+  std::size_t done = 0;
+  for (const auto& r : records) done += r ? 1 : 0;
+  std::fprintf(stderr,
+               "rubsim sweep: interrupted: %zu of %zu cases recorded in %s/cases, no summary "
+               "written; run the same command again to resume\n",
+               done, cases.size(), spec.output.c_str());
+  return interrupt_exit_code();
+}
+
 int run_local(const SweepSpec& spec, const std::vector<SweepCase>& cases, const SweepArgs& args) {
   prepare_output(spec, cases);
   std::vector<std::optional<CaseResult>> records = read_records(spec, cases);
@@ -121,10 +134,12 @@ int run_local(const SweepSpec& spec, const std::vector<SweepCase>& cases, const 
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::exception_ptr error;
+  const volatile std::sig_atomic_t* stop = install_interrupt_handlers();
   auto worker = [&]() {
-    for (std::size_t i; (i = next++) < todo.size();) {
+    for (std::size_t i; *stop == 0 && (i = next++) < todo.size();) {
       const SweepCase& c = cases[static_cast<std::size_t>(todo[i])];
-      const CaseResult r = run_case(spec, c);
+      const CaseResult r = run_case(spec, c, stop);
+      if (r.status == CaseStatus::kInterrupted) return;  // no record: the case runs on resume
       std::lock_guard<std::mutex> lock(mutex);
       try {
         write_record(spec, r);
@@ -146,6 +161,7 @@ int run_local(const SweepSpec& spec, const std::vector<SweepCase>& cases, const 
   worker();
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+  if (*stop != 0) return interrupted(spec, cases, records);
   return finish(spec, cases, records, args.quiet);
 }
 
@@ -197,6 +213,7 @@ int run_mpi(const SweepArgs& args, const MpiSession& mpi) {
     if (mpi.rank == 0) throw std::runtime_error("sweep: another MPI rank could not read the sweep");
     return 1;  // rank 0 reports
   }
+  const volatile std::sig_atomic_t* stop = install_interrupt_handlers();
   if (mpi.rank != 0) {  // worker: ask, run, report, until told to stop
     std::string message;
     while (true) {
@@ -205,7 +222,8 @@ int run_mpi(const SweepArgs& args, const MpiSession& mpi) {
       int index = -1;
       MPI_Recv(&index, 1, MPI_INT, 0, kTagAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (index < 0) return 0;
-      message = encode_result(*spec, run_case(*spec, cases[static_cast<std::size_t>(index)]));
+      message = encode_result(
+          *spec, run_case(*spec, cases[static_cast<std::size_t>(index)], stop));
     }
   }
   // Rank 0: hand out the cases, record the results. It polls (MPI_Iprobe and a short sleep)
@@ -247,23 +265,26 @@ int run_mpi(const SweepArgs& args, const MpiSession& mpi) {
                                    case_name(r.index) +
                                    " from another scenario text (fingerprint " +
                                    "differs): do all machines see the same sweep and base files?");
-        write_record(*spec, r);
-        records[static_cast<std::size_t>(r.index)] = r;
-        progress.finished(c, r, ++done_total);
-        if (stop_after > 0 && ++recorded >= stop_after) {
-          std::fflush(stderr);
-          std::_Exit(3);  // the test hook: as if killed right after the record
+        if (r.status != CaseStatus::kInterrupted) {  // an interrupted case runs on resume
+          write_record(*spec, r);
+          records[static_cast<std::size_t>(r.index)] = r;
+          progress.finished(c, r, ++done_total);
+          if (stop_after > 0 && ++recorded >= stop_after) {
+            std::fflush(stderr);
+            std::_Exit(3);  // the test hook: as if killed right after the record
+          }
         }
       } catch (...) {
         error = std::current_exception();
       }
     }
     int index = -1;
-    if (!error && next < todo.size()) index = todo[next++];
+    if (!error && *stop == 0 && next < todo.size()) index = todo[next++];
     MPI_Send(&index, 1, MPI_INT, status.MPI_SOURCE, kTagAssign, MPI_COMM_WORLD);
     if (index < 0) --running;
   }
   if (error) std::rethrow_exception(error);
+  if (*stop != 0) return interrupted(*spec, cases, records);
   return finish(*spec, cases, records, args.quiet);
 }
 

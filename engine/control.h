@@ -63,6 +63,9 @@ struct Sensor {
   std::uint64_t seed = 1;  ///< seed of the sensor's noise generator
   double latency = 0.0;    ///< measurement latency L >= 0 [s], an integer multiple of dt
   double quantum = 0.0;    ///< resolution [unit] (>= 0; 0: none)
+  /// Unit of the measured value (its output column label); empty: from the kind (m, m/s, rad,
+  /// rad/s, N; a signal's unit; kElementOutput: the unit of the element's column; kCustom: "-").
+  std::string unit;
   int latency_steps = 0;   ///< L / dt, set by ModelBuilder::build
 };
 
@@ -120,6 +123,7 @@ struct ControllerSlot {
 struct Signal {
   std::string name;
   double initial = 0.0;
+  std::string unit = "-";  ///< of its value, e.g. "A", "N" (its output column label)
 };
 
 /// Per-sensor run state in Data: the history of true values (a ring of latency_steps + 1), the

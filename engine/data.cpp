@@ -42,6 +42,8 @@ void init_control(const Model& model, Data& data) {
       run.u(static_cast<Eigen::Index>(j)) = model.signals[static_cast<size_t>(slot.outputs[j])].initial;
     data.controllers.push_back(std::move(run));
   }
+  data.observers.clear();
+  for (const auto& observer : model.observers) data.observers.push_back(observer->make_state(model));
 }
 
 }  // namespace

@@ -156,6 +156,8 @@ struct Data {
   std::vector<ControllerRun> controllers;  ///< one per Model::controllers
   std::vector<double> element_scratch;     ///< one force element's output row (sensors)
   bool control_started = false;            ///< the controllers took their sample at t0
+  /// One per Model::observers (engine/observer.h (O2)); nullptr: the observer does not apply.
+  std::vector<std::unique_ptr<ObserverState>> observers;
 
   StepStats step_stats;
   IntervalStats interval_stats;

@@ -39,6 +39,8 @@ void compute_h(const Model& model, Data& data) {
         const auto u = data.u.segment(b.u_offset, b.nu);
         const auto q = data.q.segment(b.q_offset, b.nq);
         hb += b.f_lin;
+        if (b.gravity && b.gravity_lin.size() > 0 && !g.isZero(0.0))
+          hb.noalias() += b.gravity_lin * g;  // the body's weight, consistent load
         hb.noalias() -= b.D_lin * u;
         hb.noalias() -= b.K_lin * q;
         if (b.spins) {  // (empty speed matrices skipped: they add zeros)
@@ -218,6 +220,7 @@ double potential_energy(const Model& model, const Data& data) {
     if (b.kind == BodyKind::kLinear) {
       const auto q = data.q.segment(b.q_offset, b.nq);
       V += 0.5 * q.dot(b.K_lin * q) - b.f_lin.dot(q);
+      if (b.gravity && b.gravity_lin.size() > 0) V -= (b.gravity_lin * g).dot(q);
     } else if (b.gravity) {
       Eigen::Vector3d r = Eigen::Vector3d::Zero();
       r.head(b.kind == BodyKind::kPlanar ? 2 : 3) =

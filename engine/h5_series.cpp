@@ -300,7 +300,9 @@ H5Writer::H5Writer(const std::string& path) : impl_(std::make_unique<Impl>()) {
       H5Pset_cache(access.get(), 0, kChunkCacheSlots, 0, 1.0) < 0 ||
       H5Pget_mdc_config(access.get(), &mdc) < 0 ||
       H5Pset_link_creation_order(create.get(), order) < 0 ||
-      H5Pset_link_creation_order(w.group_create.get(), order) < 0)
+      H5Pset_link_creation_order(w.group_create.get(), order) < 0 ||
+      H5Pset_obj_track_times(create.get(), false) < 0 ||  // (H5) the root group, no timestamps
+      H5Pset_obj_track_times(w.group_create.get(), false) < 0)
     fail(w.where() + ": cannot set up the file property lists");
   mdc.max_size = std::min(mdc.max_size, kMdcMax);
   mdc.initial_size = std::min(mdc.initial_size, mdc.max_size);
@@ -384,7 +386,8 @@ int H5Writer::add_series(const std::string& group_path, const std::string& descr
   const hsize_t chunk[2] = {chunk_rows, static_cast<hsize_t>(ncols)};
   const Hid space(H5Screate_simple(2, dims, max_dims), H5Sclose);
   const Hid create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (!space.valid() || !create.valid() || H5Pset_chunk(create.get(), 2, chunk) < 0)
+  if (!space.valid() || !create.valid() || H5Pset_chunk(create.get(), 2, chunk) < 0 ||
+      H5Pset_obj_track_times(create.get(), false) < 0)  // (H5) no timestamps
     fail(where + ": cannot set up the dataset property lists");
 
   Impl::Series s;
@@ -401,6 +404,46 @@ int H5Writer::add_series(const std::string& group_path, const std::string& descr
   s.buffer.assign(static_cast<std::size_t>(buffer_rows) * static_cast<std::size_t>(ncols), 0.0);
   w.series.push_back(std::move(s));
   return static_cast<int>(w.series.size()) - 1;
+}
+
+void H5Writer::write_column(const std::string& dataset_path, const std::vector<double>& values) {
+  impl_write_column(dataset_path, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.size(), values.data());
+}
+
+void H5Writer::write_column(const std::string& dataset_path,
+                            const std::vector<std::int64_t>& values) {
+  impl_write_column(dataset_path, H5T_STD_I64LE, H5T_NATIVE_INT64, values.size(), values.data());
+}
+
+void H5Writer::write_column(const std::string& dataset_path,
+                            const std::vector<std::string>& values) {
+  std::vector<const char*> texts;
+  texts.reserve(values.size());
+  for (const std::string& value : values) texts.push_back(value.c_str());
+  const Hid type = vlen_utf8_type();
+  impl_write_column(dataset_path, type.get(), type.get(), values.size(), texts.data());
+}
+
+void H5Writer::impl_write_column(const std::string& dataset_path, hid_t file_type,
+                                 hid_t memory_type, std::size_t count, const void* data) {
+  if (!impl_) throw_moved_from();
+  Impl& w = *impl_;
+  w.require_open("write_column");
+  w.require_not_frozen("write_column", dataset_path);
+  const std::string where = w.where() + ": column '" + dataset_path + "'";
+  const std::vector<std::string> names = split_path(dataset_path, false, where);
+  const Hid parent = w.open_groups(names, names.size() - 1, dataset_path);
+  const hsize_t size = count;
+  const Hid space(H5Screate_simple(1, &size, nullptr), H5Sclose);
+  const Hid create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!space.valid() || !create.valid() || H5Pset_obj_track_times(create.get(), false) < 0)
+    fail(where + ": cannot set up the dataset property lists");
+  const Hid dataset(H5Dcreate2(parent.get(), names.back().c_str(), file_type, space.get(),
+                               H5P_DEFAULT, create.get(), H5P_DEFAULT),
+                    H5Dclose);
+  if (!dataset.valid()) fail(where + ": cannot create the dataset (does it exist already?)");
+  if (count > 0 && H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail(where + ": cannot write " + std::to_string(count) + " values");
 }
 
 void H5Writer::set_attribute(const std::string& object_path, const std::string& name,
@@ -579,6 +622,12 @@ int H5Writer::series_count() const {
 const std::string& H5Writer::path() const {
   if (!impl_) throw_moved_from();
   return impl_->path;
+}
+
+bool h5_library_thread_safe() {
+  hbool_t safe = 0;
+  if (H5is_library_threadsafe(&safe) < 0) return false;
+  return safe != 0;
 }
 
 // ---- reading back ------------------------------------------------------------------------------

@@ -9,6 +9,10 @@
 //   (H3)  data@"Column Label"           1-D array of ncols variable-length UTF-8 strings,
 //                                       first "time", then "<quantity> [<unit>]"
 //   (H4)  data@Description              the same text as the group's Description
+//   (H5)  no object timestamps (H5Pset_obj_track_times false on every group and dataset): the
+//         same rows and attributes give the same file bytes
+//   (H6)  /<group>/<name>                1-D column datasets written whole (write_column: a
+//                                       table such as the sweep summary, one element per row)
 //
 // The file uses the latest file format so that it can be opened in SWMR mode (single writer,
 // multiple readers): a reader opened with H5F_ACC_RDONLY | H5F_ACC_SWMR_READ (h5py:
@@ -83,6 +87,14 @@ class H5Writer {
   void set_attribute(const std::string& object_path, const std::string& name, std::int64_t value);
   void set_attribute(const std::string& object_path, const std::string& name, int value);
 
+  /// (H6) a 1-D dataset `dataset_path` ("summary/peak_force"; the groups are created as for
+  /// add_series) holding `values` as float64, int64 or variable-length UTF-8 strings; attributes
+  /// go on it with set_attribute(dataset_path, ...). Throws if it exists, on a malformed path,
+  /// or after start_swmr().
+  void write_column(const std::string& dataset_path, const std::vector<double>& values);
+  void write_column(const std::string& dataset_path, const std::vector<std::int64_t>& values);
+  void write_column(const std::string& dataset_path, const std::vector<std::string>& values);
+
   /// String table: a 1-D array attribute of variable-length UTF-8 strings (e.g. the labels of
   /// the rub-state codes, value i names code i). Same rules as set_attribute().
   void set_string_array_attribute(const std::string& object_path, const std::string& name,
@@ -129,7 +141,12 @@ class H5Writer {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void impl_write_column(const std::string& dataset_path, std::int64_t file_type,
+                         std::int64_t memory_type, std::size_t count, const void* data);
 };
+
+/// Whether the HDF5 library was built thread-safe (writers in several threads need it).
+bool h5_library_thread_safe();
 
 // ---- reading back (tests, `rubsim compare` / `summary`) ----------------------------------------
 // These open the file read-only with SWMR read access when possible (so they work while a

@@ -19,6 +19,7 @@
 
 #include "contacts/prox_solver.h"
 #include "engine/control.h"
+#include "engine/observer.h"
 #include "engine/time_function.h"
 
 namespace rubsim {
@@ -44,6 +45,13 @@ struct Body {
   bool spins = false;                                 ///< prescribed spin Omega(t) below
   TimeFunction spin;                                  ///< Omega(t) [rad/s]
   Eigen::SparseMatrix<double> gyro_lin, Kc_lin, NB_lin;  ///< per unit Omega, Omega, Omega' (may be empty)
+  /// Gravity on a linear body: generalised force per unit of Options::gravity, nu x 3 [kg]
+  /// (f = gravity_lin g; a shaft's M R with R its rigid translations, a reduced one's T^T M R);
+  /// empty: no gravity (ModelBuilder::set_linear_gravity sets it and `gravity`).
+  Eigen::MatrixXd gravity_lin;
+  /// Linear bodies: the output column label of each q and u entry, "<quantity> [<unit>]"
+  /// (a rotor: "node6 u_x [m]", "node6 beta_y [rad]", ...); empty: "q[i] [-]", "u[i] [-]".
+  std::vector<std::string> q_labels, u_labels;
   // Layout, set by ModelBuilder::build.
   int q_offset = 0, u_offset = 0, nq = 0, nu = 0;
 };
@@ -221,6 +229,7 @@ class Model {
   std::vector<Signal> signals;             ///< engine/control.h
   std::vector<Sensor> sensors;
   std::vector<ControllerSlot> controllers;
+  std::vector<std::shared_ptr<const Observer>> observers;  ///< engine/observer.h, written by Output
   Options options;
   std::string description;   ///< free text, e.g. the scenario file, stored in the output
 

@@ -329,8 +329,12 @@ void ModelBuilder::add_force_element(std::shared_ptr<const ForceElement> element
   if (!element) fail("force element: null pointer");
   model_.force_elements.push_back(std::move(element));
 }
-int ModelBuilder::add_signal(const std::string& name, double initial) {
-  model_.signals.push_back(Signal{name, initial});
+void ModelBuilder::add_observer(std::shared_ptr<const Observer> observer) {
+  if (!observer) fail("observer: null pointer");
+  model_.observers.push_back(std::move(observer));
+}
+int ModelBuilder::add_signal(const std::string& name, double initial, const std::string& unit) {
+  model_.signals.push_back(Signal{name, initial, unit});
   return static_cast<int>(model_.signals.size()) - 1;
 }
 int ModelBuilder::add_sensor(const Sensor& sensor) {
@@ -349,6 +353,32 @@ int ModelBuilder::add_controller(std::shared_ptr<const Controller> controller, d
   slot.delay = delay;
   model_.controllers.push_back(std::move(slot));
   return static_cast<int>(model_.controllers.size()) - 1;
+}
+void ModelBuilder::set_linear_gravity(int body, const Eigen::MatrixXd& gravity_lin) {
+  if (body < 0 || body >= static_cast<int>(model_.bodies.size()))
+    fail("set_linear_gravity: no body " + std::to_string(body));
+  Body& b = model_.bodies[static_cast<size_t>(body)];
+  if (b.kind != BodyKind::kLinear)
+    fail("body '" + b.name + "': set_linear_gravity: not a linear body");
+  if (gravity_lin.rows() != b.M_lin.rows() || gravity_lin.cols() != 3)
+    fail("body '" + b.name + "': gravity force matrix must be " + std::to_string(b.M_lin.rows()) +
+         " x 3, got " + std::to_string(gravity_lin.rows()) + " x " +
+         std::to_string(gravity_lin.cols()));
+  b.gravity_lin = gravity_lin;
+  b.gravity = true;
+}
+void ModelBuilder::set_linear_labels(int body, const std::vector<std::string>& q_labels,
+                                     const std::vector<std::string>& u_labels) {
+  if (body < 0 || body >= static_cast<int>(model_.bodies.size()))
+    fail("set_linear_labels: no body " + std::to_string(body));
+  Body& b = model_.bodies[static_cast<size_t>(body)];
+  const auto n = static_cast<size_t>(b.M_lin.rows());
+  if (b.kind != BodyKind::kLinear || q_labels.size() != n || u_labels.size() != n)
+    fail("body '" + b.name + "': output labels: need " + std::to_string(n) +
+         " q and u labels of a linear body, got " + std::to_string(q_labels.size()) + " and " +
+         std::to_string(u_labels.size()));
+  b.q_labels = q_labels;
+  b.u_labels = u_labels;
 }
 void ModelBuilder::set_body_gravity(int body, bool on) {
   if (body < 0 || body >= static_cast<int>(model_.bodies.size()))

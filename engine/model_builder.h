@@ -50,8 +50,10 @@ class ModelBuilder {
   int add_joint(const Joint& joint);
   int add_contact(const Contact& contact);
   void add_force_element(std::shared_ptr<const ForceElement> element);
-  /// Signal (engine/control.h) with its value before the first controller sample.
-  int add_signal(const std::string& name, double initial = 0.0);
+  /// Observer (engine/observer.h): its series are written with the other elements' rows.
+  void add_observer(std::shared_ptr<const Observer> observer);
+  /// Signal (engine/control.h) with its value before the first controller sample and its unit.
+  int add_signal(const std::string& name, double initial = 0.0, const std::string& unit = "-");
   /// Sensor (engine/control.h); returns its index.
   int add_sensor(const Sensor& sensor);
   /// Sampled controller with period T_c [s] (an integer multiple of dt), reading the sensors in
@@ -62,6 +64,11 @@ class ModelBuilder {
                      bool delay = false);
   void set_gravity(const Eigen::Vector3d& g) { model_.options.gravity = g; }
   void set_body_gravity(int body, bool on);
+  /// Gravity on a linear body: Body::gravity_lin (nu x 3 [kg]); the body then has gravity on.
+  void set_linear_gravity(int body, const Eigen::MatrixXd& gravity_lin);
+  /// Output column labels of a linear body's q and u (Body::q_labels, u_labels; nq and nu each).
+  void set_linear_labels(int body, const std::vector<std::string>& q_labels,
+                         const std::vector<std::string>& u_labels);
   Options& options() { return model_.options; }
   void set_description(const std::string& text) { model_.description = text; }
 

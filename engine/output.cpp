@@ -1,7 +1,9 @@
 #include "engine/output.h"
 
 #include <algorithm>
+#include <limits>
 
+#include "engine/format.h"
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -20,11 +22,52 @@ std::vector<std::string> body_labels(const Body& b) {
                          "omega_y (body) [rad/s]", "omega_z (body) [rad/s]"});
       break;
     case BodyKind::kLinear:
-      for (int i = 0; i < b.nq; ++i) l.push_back("q[" + std::to_string(i) + "] [-]");
-      for (int i = 0; i < b.nu; ++i) l.push_back("u[" + std::to_string(i) + "] [-]");
+      for (int i = 0; i < b.nq; ++i)
+        l.push_back(b.q_labels.empty() ? "q[" + std::to_string(i) + "] [-]"
+                                       : b.q_labels[static_cast<size_t>(i)]);
+      for (int i = 0; i < b.nu; ++i)
+        l.push_back(b.u_labels.empty() ? "u[" + std::to_string(i) + "] [-]"
+                                       : b.u_labels[static_cast<size_t>(i)]);
       break;
   }
   return l;
+}
+
+/// "name [unit]", or the name as it is when it ends in its own "[unit]".
+std::string with_unit(const std::string& name, const std::string& unit) {
+  if (!name.empty() && name.back() == ']') return name;
+  return name + " [" + (unit.empty() ? std::string("-") : unit) + "]";
+}
+
+/// The unit in a label "<quantity> [<unit>]"; "-" without one.
+std::string unit_of(const std::string& label) {
+  const size_t open = label.rfind('[');
+  if (label.empty() || label.back() != ']' || open == std::string::npos) return "-";
+  return label.substr(open + 1, label.size() - open - 2);
+}
+
+/// Unit of a sensor's measured value (Sensor::unit, else from its kind).
+std::string sensor_unit(const Model& model, const Sensor& sensor) {
+  if (!sensor.unit.empty()) return sensor.unit;
+  switch (sensor.kind) {
+    case SensorKind::kPosition: return "m";
+    case SensorKind::kVelocity: return "m/s";
+    case SensorKind::kAngle: return "rad";
+    case SensorKind::kAngularVelocity: return "rad/s";
+    case SensorKind::kContactForce: return "N";
+    case SensorKind::kSignal: {
+      const Signal& sig = model.signals[static_cast<size_t>(sensor.signal)];
+      return sig.name.back() == ']' ? unit_of(sig.name) : sig.unit;
+    }
+    case SensorKind::kElementOutput: {
+      const auto labels = model.force_elements[static_cast<size_t>(sensor.element)]->output_labels();
+      return static_cast<size_t>(sensor.column) < labels.size()
+                 ? unit_of(labels[static_cast<size_t>(sensor.column)])
+                 : "-";
+    }
+    case SensorKind::kCustom: return "-";
+  }
+  return "-";
 }
 
 double row_velocity(const ConstraintRow& row, const Eigen::VectorXd& u) {
@@ -33,9 +76,23 @@ double row_velocity(const ConstraintRow& row, const Eigen::VectorXd& u) {
   return gd;
 }
 
+/// (O3) an observer's rows into its series of the writer.
+class SeriesRows final : public ObserverRows {
+ public:
+  SeriesRows(H5Writer& writer, const std::vector<int>& ids) : writer_(writer), ids_(ids) {}
+  void append(int series, const double* row, int n) override {
+    writer_.append(ids_[static_cast<size_t>(series)], row, n);
+  }
+
+ private:
+  H5Writer& writer_;
+  const std::vector<int>& ids_;
+};
+
 }  // namespace
 
-Output::Output(const Model& model, const std::string& path) : writer_(path) {
+Output::Output(const Model& model, const std::string& path)
+    : writer_(path), last_row_time_(std::numeric_limits<double>::quiet_NaN()) {
   const Options& o = model.options;
   writer_.set_attribute("", "rubsim model", model.description);
   writer_.set_attribute("", "integrator", to_string(o.integrator));
@@ -68,8 +125,10 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     l.push_back("active [-]");
     width = std::max(width, l.size());
     contact_series_.push_back(writer_.add_series(
-        "links/" + k.name, std::string(to_string(k.kind)) + " contact, mu = " + std::to_string(k.mu) +
-                               ", e = " + std::to_string(k.e), l));
+        "links/" + k.name,
+        std::string(to_string(k.kind)) + " contact, mu = " + num(k.mu) + ", e = " + num(k.e), l));
+    writer_.set_attribute("links/" + k.name, "mu [-]", k.mu);
+    writer_.set_attribute("links/" + k.name, "e [-]", k.e);
   }
   for (size_t j = 0; j < model.joints.size(); ++j) {
     const Joint& k = model.joints[j];
@@ -95,14 +154,14 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
   }
   if (!model.signals.empty()) {
     std::vector<std::string> l{"time"};
-    for (const Signal& sig : model.signals) l.push_back(sig.name);
+    for (const Signal& sig : model.signals) l.push_back(with_unit(sig.name, sig.unit));
     width = std::max(width, l.size());
     signal_series_ = writer_.add_series("observers/signals",
                                         "signals held by the sampled controllers (zero-order hold)", l);
   }
   if (!model.sensors.empty()) {
     std::vector<std::string> l{"time"};
-    for (const Sensor& sen : model.sensors) l.push_back(sen.name);
+    for (const Sensor& sen : model.sensors) l.push_back(with_unit(sen.name, sensor_unit(model, sen)));
     width = std::max(width, l.size());
     sensor_series_ = writer_.add_series(
         "observers/sensors", "the last value each sensor gave a controller (latency, noise, quantum)", l);
@@ -119,7 +178,8 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
     width = std::max(width, l.size());
     controller_series_.push_back(writer_.add_series(
         "controllers/" + slot.controller->name(),
-        "sampled controller, T_c = " + std::to_string(slot.period) + " s", l));
+        "sampled controller, T_c = " + num(slot.period) + " s", l));
+    writer_.set_attribute("controllers/" + slot.controller->name(), "T_c [s]", slot.period);
   }
   energy_series_ = writer_.add_series("observers/energy", "mechanical energy",
                                       {"time", "kinetic [J]", "potential [J]", "total [J]"});
@@ -131,6 +191,19 @@ Output::Output(const Model& model, const std::string& path) : writer_(path) {
        "retried [-]", "steps since last row [-]", "max iterations since last row [-]",
        "max residual since last row [-]", "non-converged steps since last row [-]",
        "max penetration since last row [m]"});
+  for (const auto& observer : model.observers) {
+    std::vector<int> ids;
+    for (const ObserverSeries& series : observer->series(model)) {
+      std::vector<std::string> l = series.labels;
+      l.insert(l.begin(), "time");
+      const int id = writer_.add_series(series.group, series.description, l);
+      for (const auto& [name, value] : series.numbers) writer_.set_attribute(series.group, name, value);
+      for (const auto& [name, values] : series.string_tables)
+        writer_.set_string_array_attribute(series.group, name, values);
+      ids.push_back(id);
+    }
+    observer_series_.push_back(std::move(ids));
+  }
   row_.assign(std::max<size_t>(width, 16), 0.0);
   writer_.start_swmr();
 }
@@ -203,6 +276,15 @@ void Output::write(const Model& model, Data& data) {
                             static_cast<double>(is.max_iterations), is.max_residual,
                             static_cast<double>(is.nonconverged), is.max_penetration};
   writer_.append(solver_series_, stats, 15);
+  last_row_time_ = data.t;
+}
+
+void Output::observe(const Model& model, Data& data) {
+  for (size_t o = 0; o < model.observers.size(); ++o) {
+    if (!data.observers[o]) continue;
+    SeriesRows rows(writer_, observer_series_[o]);
+    model.observers[o]->observe(model, data, *data.observers[o], rows);
+  }
 }
 
 }  // namespace rubsim

@@ -12,6 +12,8 @@
 //   observers/energy    time, kinetic, potential, total [J]
 //   solver              time, iterations, residual, change, status, active contacts,
 //                       max penetration, max joint violation, correction iterations, retried
+//   <observer series>   the groups each observer declares (engine/observer.h (O1)), e.g.
+//                       observers/rub_state, observers/rotor_phase
 // The root carries the model description (e.g. the scenario text) and the options.
 #pragma once
 
@@ -31,6 +33,10 @@ class Output {
   Output(const Model& model, const std::string& path);
   /// One row per element at the current state (no allocation).
   void write(const Model& model, Data& data);
+  /// (O3) the observers' rows at the current state (every frame evaluated); call after write().
+  void observe(const Model& model, Data& data);
+  /// Time of the last row written by write() [s]; NaN before the first.
+  double last_row_time() const { return last_row_time_; }
   void flush() { writer_.flush(); }
   void close() { writer_.close(); }
   const std::string& path() const { return writer_.path(); }
@@ -39,6 +45,8 @@ class Output {
   H5Writer writer_;
   std::vector<int> body_series_, contact_series_, joint_series_, element_series_;
   std::vector<int> controller_series_;
+  std::vector<std::vector<int>> observer_series_;  ///< per observer: its series ids (O1)
+  double last_row_time_;
   int energy_series_ = -1, solver_series_ = -1, signal_series_ = -1, sensor_series_ = -1;
   std::vector<double> row_;
 };

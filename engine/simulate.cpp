@@ -13,6 +13,22 @@
 
 namespace rubsim {
 
+namespace {
+
+/// (O3) without a file: the observers update their state, their rows go nowhere.
+class NoRows final : public ObserverRows {
+ public:
+  void append(int, const double*, int) override {}
+};
+
+void observe_without_output(const Model& model, Data& data) {
+  NoRows rows;
+  for (size_t o = 0; o < model.observers.size(); ++o)
+    if (data.observers[o]) model.observers[o]->observe(model, data, *data.observers[o], rows);
+}
+
+}  // namespace
+
 RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const Options& o = model.options;
@@ -21,10 +37,16 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
   RunSummary summary;
   evaluate_frames(model, data);
   constraint_positions(model, data, data.g_end);
+  bool observers = false;  // some observer applies to the model (reads every frame)
+  for (const auto& state : data.observers) observers = observers || state != nullptr;
   if (!options.output_path.empty() && model.output_every > 0) {
     output = std::make_unique<Output>(model, options.output_path);
     output->write(model, data);
+    output->observe(model, data);
     ++summary.output_rows;
+    summary.t_last_row = data.t;
+  } else if (observers && model.output_every > 0) {
+    observe_without_output(model, data);
   }
   if (options.observer) options.observer(model, data);
   reset_interval(data.interval_stats);
@@ -63,15 +85,22 @@ RunSummary simulate(const Model& model, Data& data, const RunOptions& options) {
       if (output) {
         output->write(model, data);
         ++summary.output_rows;
+        summary.t_last_row = data.t;
       }
-      if (options.observer) {
-        // The observer may read any frame; the step evaluates only Model::step_frames.
-        if (!all_frames) evaluate_frames(model, data);
-        options.observer(model, data);
-      }
+      // Observers may read any frame; the step evaluates only Model::step_frames.
+      if ((observers || options.observer) && !all_frames) evaluate_frames(model, data);
+      if (output)
+        output->observe(model, data);
+      else if (observers)
+        observe_without_output(model, data);
+      if (options.observer) options.observer(model, data);
       reset_interval(data.interval_stats);  // (S11a) the row closed the interval
     }
     if (output && k % flush_every == 0) output->flush();
+    if (options.stop != nullptr && *options.stop != 0 && k < n_steps) {
+      summary.interrupted = true;
+      break;
+    }
     if (options.progress) {
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_progress).count() >= options.progress_interval) {

@@ -1,8 +1,12 @@
-// The run loop: steps from t0 to t_end, writes output rows every output_every steps, flushes the
-// file every flush_interval of simulated time, reports progress on stderr, returns a summary.
+// The run loop: steps from t0 to t_end, writes output rows every output_every steps (with the
+// observers' rows, engine/observer.h), flushes the file every flush_interval of simulated time,
+// reports progress on stderr, returns a summary. A stop request (RunOptions::stop, set by a
+// signal handler) ends the run after the current step with the file flushed and closed.
 #pragma once
 
+#include <csignal>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "engine/data.h"
@@ -17,6 +21,10 @@ struct RunOptions {
   /// Called at t0 and after every output interval (also without a file), with the state after
   /// the step: for post-processing in memory (rub-state histories, custom observers).
   std::function<void(const Model&, const Data&)> observer;
+  /// Nonzero: end the run after the current step (set asynchronously, e.g. by a SIGINT handler,
+  /// app/interrupt.h). The file is flushed and closed with every row so far (and the observers'
+  /// rows so far); RunSummary::interrupted says so. nullptr: no stop requests.
+  const volatile std::sig_atomic_t* stop = nullptr;
 };
 
 /// Totals of a run, printed at its end.
@@ -32,6 +40,9 @@ struct RunSummary {
   double max_penetration = 0.0;     ///< [m]
   double max_joint_violation = 0.0; ///< [m or rad]
   long output_rows = 0;
+  bool interrupted = false;         ///< ended by RunOptions::stop before t_end
+  /// Time of the last output row [s] (the file is complete up to it); NaN without rows.
+  double t_last_row = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Runs the model from data's state to model.options.t_end. Throws SolverError (kStop policy),

@@ -17,6 +17,7 @@ add_library(rubsim_rotor_element
   rotor_element.cpp
   rig_models.cpp
   rub_scenarios.cpp
+  rub_observer.cpp
   drive.cpp
   controlled_scenarios.cpp
 )

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/data.h"
+#include "engine/format.h"
 
 namespace rubsim::rotor {
 namespace {
@@ -113,7 +114,6 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
     if (v->size() != 0 && v->size() != rotor.n_dofs)
       fail(name, "initial state needs " + std::to_string(rotor.n_dofs) + " entries, got " +
                      std::to_string(v->size()));
-  if (!options.gravity.allFinite()) fail(name, "gravity must be finite");
 
   RotorHandle h;
   h.name = name;
@@ -123,17 +123,55 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
       options.q0.size() ? to_coordinates(rotor, linear, options.q0) : Eigen::VectorXd::Zero(n_x);
   const Eigen::VectorXd v0 =
       options.u0.size() ? to_coordinates(rotor, linear, options.u0) : Eigen::VectorXd::Zero(n_x);
-  // Constant gravity load T^T M g on the node translations.
-  Eigen::VectorXd g_nodes = Eigen::VectorXd::Zero(rotor.n_dofs);
-  for (int n = 0; n < rotor.n_nodes; ++n) {
-    g_nodes(dof_index(n, NodeDof::kUx)) = options.gravity.x();
-    g_nodes(dof_index(n, NodeDof::kUy)) = options.gravity.y();
-  }
-  const Eigen::VectorXd f = linear.T.transpose() * (rotor.matrices.M * g_nodes);
-
   const RotorMatrices& m = linear.matrices;
-  h.body = b.add_linear_body(name, m.M, m.D, m.K, f, x0, v0);
+  h.body = b.add_linear_body(name, m.M, m.D, m.K, Eigen::VectorXd::Zero(n_x), x0, v0);
   b.set_spin(h.body, Omega, m.G, m.K_c, m.N_B);
+
+  // (R3) gravity (Options::gravity, set before the rotor is added) as the consistent load
+  // T^T M R g of the rigid translations R of the nodes in x and y. The beam has no axial DOF:
+  // gravity along the shaft axis is refused rather than dropped.
+  const Eigen::Vector3d& gravity = b.options().gravity;
+  if (gravity.z() != 0.0)
+    fail(name, "gravity has " + num(gravity.z()) +
+                   " m/s^2 along the shaft axis z, which the rotor model cannot carry (its beam "
+                   "elements have no axial DOF); give options.gravity in the x-y plane, e.g. "
+                   "[0, -9.81, 0] for a horizontal shaft");
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(rotor.n_dofs, 3);
+  for (int n = 0; n < rotor.n_nodes; ++n) {
+    R(dof_index(n, NodeDof::kUx), 0) = 1.0;
+    R(dof_index(n, NodeDof::kUy), 1) = 1.0;
+  }
+  b.set_linear_gravity(h.body, linear.T.transpose() * (rotor.matrices.M * R));
+
+  // Output columns: physical coordinates by node and direction, modal ones by their mode.
+  {
+    static const char* const kQ[5] = {"u_x [m]", "u_y [m]", "beta_x [rad]", "beta_y [rad]",
+                                      "theta_z [rad]"};
+    static const char* const kU[5] = {"v_x [m/s]", "v_y [m/s]", "omega_x [rad/s]",
+                                      "omega_y [rad/s]", "omega_z [rad/s]"};
+    std::vector<std::string> q_labels(static_cast<std::size_t>(n_x)), u_labels(q_labels.size());
+    for (int i = 0; i < rotor.n_dofs; ++i) {
+      const int k = linear.coordinate_of[static_cast<std::size_t>(i)];
+      if (k < 0) continue;
+      const std::string node = "node" + std::to_string(i / kNodeDofs) + " ";
+      q_labels[static_cast<std::size_t>(k)] = node + kQ[i % kNodeDofs];
+      u_labels[static_cast<std::size_t>(k)] = node + kU[i % kNodeDofs];
+    }
+    int modes[4] = {0, 0, 0, 0};
+    for (int k = 0; k < n_x; ++k) {
+      if (!q_labels[static_cast<std::size_t>(k)].empty()) continue;
+      const CoordinateKind kind = linear.kind[static_cast<std::size_t>(k)];
+      const char* what = kind == CoordinateKind::kBendingX   ? "bending x"
+                         : kind == CoordinateKind::kBendingY ? "bending y"
+                                                             : "torsion";
+      const std::string mode = std::string("mode ") + what + " " +
+                               std::to_string(++modes[static_cast<int>(kind)]) + " (" +
+                               num(linear.omega(k) / (2.0 * M_PI)) + " Hz) ";
+      q_labels[static_cast<std::size_t>(k)] = mode + "eta [-]";
+      u_labels[static_cast<std::size_t>(k)] = mode + "eta' [1/s]";
+    }
+    b.set_linear_labels(h.body, q_labels, u_labels);
+  }
 
   // Node frames on the physical nodes.
   h.node_frame.assign(static_cast<std::size_t>(rotor.n_nodes), -1);

@@ -8,6 +8,13 @@
 // Mhat = M + theta dt (D + Omega G) + theta^2 dt^2 (K + Omega K_c) once per speed (S3), so the
 // shaft's element frequencies do not limit dt.
 //
+// (R3) gravity: Options::gravity (set on the builder before add_rotor) acts on the shaft and
+// disks as the consistent load T^T M R g (R: unit rigid translations of the nodes in x, y;
+// Body::gravity_lin), full and reduced alike; gravity along the axis z is refused (no axial
+// DOF). Output columns (Body::q_labels): "node<i> u_x [m]", u_y, beta_x, beta_y [rad],
+// theta_z [rad], velocities v_x, v_y [m/s], omega_x, omega_y, omega_z [rad/s]; a modal
+// coordinate "mode bending x 2 (123 Hz) eta [-]".
+//
 // Node frames. Every node whose DOFs are physical coordinates of x (all nodes of the full model,
 // the boundary nodes of a Craig-Bampton model) gets a frame "<name>/node<i>" at (0, 0, z_i):
 //   translation x, y = u_x, u_y;  small rotations about x, y, z = beta_x, beta_y, phi;
@@ -58,9 +65,6 @@ struct RotorElementOptions {
   Eigen::VectorXd u0;            ///< initial physical velocities, size n_dofs (empty: 0)
   bool disk_unbalance = true;    ///< add (U1, U2) for the disks with m e > 0
   TimeFunction unbalance_shape;  ///< s(t) of the disks' unbalance (default: constant 1)
-  /// Gravity [m/s^2] on the node translations, a constant f = T^T M g_nodes. Default 0: x are
-  /// deviations from the static equilibrium (the ring centred on the rotor at rest).
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   std::vector<int> frame_nodes;  ///< nodes that get a frame; empty: every physical node (the
                                  ///< engine evaluates every frame in every step: long shafts
                                  ///< run faster with only the frames they use)

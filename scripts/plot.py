@@ -14,7 +14,8 @@ WHAT is one of (several, comma-separated, give one PNG with a panel each)
               measure it [T Figs. 2.21, 4.2, 4.6, 4.16, 5.5], the circle of the clearance around
               the ring centre at rest; --relative: relative to the ring centre (r_N of
               [T Fig. 2.11]), where the circle is the contact boundary
-  force       contact force la_N [N] over time (the average force over the output interval, never the
+  force       contact force la_N [N] over time on a log axis (--force-axis linear: linear) (the
+              average force over the output interval, never the
               impulse La_N) [T Figs. 2.22 a, 4.1 a, 4.4, 4.7, 4.15 a, 5.4]; --versus speed: the
               peak force of each revolution over the spin speed [rpm] [T Fig. 4.5]
   deflection  rotor deflection [mm] over time, the radius of the orbit (world, or --relative),
@@ -86,7 +87,7 @@ import plot_campbell  # noqa: E402
 WHATS = ("orbit", "force", "deflection", "phase", "ring", "rubstate", "campbell", "energy",
          "solver")
 WHATS = WHATS + ("tracking",)
-NODE_DOFS = 5          # q per FE node: u_x, u_y, beta_x, beta_y, phi (rotor/shaft.h)
+FORCE_FLOOR = 1.0      # [N] bottom of the log force axis (--force-axis log)
 NODE_TOL = 1e-9        # [m] the ring point of the right node is fixed to round-off (~1e-16 m)
 STATE_COLOURS = ("#bdbdbd", "#fdae61", "#1a9641", "#d7191c", "#7b3294")  # codes 0..4
 COLOURS = ("C0", "C1", "C2", "C3")
@@ -389,7 +390,7 @@ def _ring_point_spread(c, p, phi):
 
 def _rotor_body(f, a):
     """Group of the finite-element rotor: --body, the stored scenario's rotor name, or
-    objects/rotor (a linear body with q[i] columns)."""
+    objects/rotor (a linear body with node<i> u_x, u_y columns)."""
     model = stored_model(f) or {}
     names = []
     if a is not None and getattr(a, "body", None):
@@ -424,8 +425,14 @@ def rotor_node_orbit(f, a=None):
         return Orbit(t, rel=rel, source="observers/rotor_phase")
     d = f[group]["data"]
     labels = labels_of(d)
-    nq = sum(1 for x in labels if x.startswith("q["))
-    if nq < NODE_DOFS or labels[1] != "q[0] [-]":
+    # The physical nodes of the rotor: columns "node<i> u_x [m]" and "node<i> u_y [m]".
+    ux, uy = {}, {}
+    for j, lab in enumerate(labels):
+        m_ = re.match(r"node(\d+) u_([xy]) \[m\]$", lab)
+        if m_:
+            (ux if m_.group(2) == "x" else uy)[int(m_.group(1))] = j
+    nodes = sorted(set(ux) & set(uy))
+    if not nodes:
         return Orbit(t, rel=rel, source="observers/rotor_phase")
     if d.shape[0] != len(t):
         raise PlotError("%s: /%s has %d rows, /observers/rotor_phase %d"
@@ -435,20 +442,20 @@ def rotor_node_orbit(f, a=None):
         # Find the node: its (u_x, u_y) minus rel is a point fixed on the ring body.
         step = max(1, len(t) // 2000)
         rows = slice(0, len(t), step)
-        q = np.asarray(d[rows, 1:1 + nq], dtype=float)
         p, phi = _ring_pose(f, ring_group, rows)
-        spread = [_ring_point_spread(q[:, NODE_DOFS * k:NODE_DOFS * k + 2] - rel[rows], p, phi)
-                  for k in range(nq // NODE_DOFS)]
-        node = int(np.argmin(spread))
-        if spread[node] > NODE_TOL:
+        spread = [_ring_point_spread(np.asarray(d[rows, :], dtype=float)[:, [ux[n], uy[n]]]
+                                     - rel[rows], p, phi) for n in nodes]
+        best = int(np.argmin(spread))
+        node = nodes[best]
+        if spread[best] > NODE_TOL:
             raise PlotError("%s: cannot tell which node of /%s is at the rub contact (best node "
                             "%d misses by %.3g m); give --node N" % (f.filename, group, node,
-                                                                    spread[node]))
-    if node < 0 or NODE_DOFS * node + 2 > nq:
-        raise PlotError("%s: --node %d: /%s has %d nodes" % (f.filename, node, group,
-                                                             nq // NODE_DOFS))
-    cols = [1 + NODE_DOFS * node, 2 + NODE_DOFS * node]
-    world = np.asarray(d[:, cols[0]:cols[1] + 1], dtype=float)
+                                                                    spread[best]))
+    if node not in ux or node not in uy:
+        raise PlotError("%s: --node %d: /%s has no columns 'node%d u_x [m]', 'node%d u_y [m]' "
+                        "(nodes: %s)" % (f.filename, node, group, node, node,
+                                         ", ".join(str(n) for n in nodes)))
+    world = np.asarray(d[:, [ux[node], uy[node]]], dtype=float)
     return Orbit(t, world=world, rel=rel, ring=world - rel,
                  source="%s node %d (u_x, u_y)" % (group.split("/")[-1], node))
 
@@ -689,9 +696,18 @@ def draw_force(ax, f, a, label, k):
         raise PlotError("%s: /%s/data column '%s' is not a force in [N]"
                         % (s.file, s.group, s.labels[i]))
     m = t_mask(s.t, a)
-    ax.plot(s.t[m], s.data[m, i], "-", color=COLOURS[k], lw=0.7, label=label)
+    la = s.data[m, i]
+    if (getattr(a, "force_axis", None) or "log") == "log":
+        # kN impacts and tens of N of permanent contact on one readable axis; open contact
+        # (la_N = 0) sits on the floor.
+        ax.plot(s.t[m], np.maximum(la, FORCE_FLOOR), "-", color=COLOURS[k], lw=0.7, label=label)
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=FORCE_FLOOR)
+        ax.set_ylabel("contact force la_N [N] (log; open contact at %g N)" % FORCE_FLOOR)
+    else:
+        ax.plot(s.t[m], la, "-", color=COLOURS[k], lw=0.7, label=label)
+        ax.set_ylabel("contact force la_N [N]")
     ax.set_xlabel("time t [s]")
-    ax.set_ylabel("contact force la_N [N]")
     title(ax, "Contact force", "%s, average force over the output interval" % contact)
 
 
@@ -975,6 +991,9 @@ def main(argv=None):
     p.add_argument("--versus", choices=("time", "speed"), default="time",
                    help="force and deflection over time (default) or their peak per revolution "
                         "over the spin speed")
+    p.add_argument("--force-axis", choices=("log", "linear"), default="log",
+                   help="force: contact force axis (default log: impacts of kN and permanent "
+                        "contact of tens of N both readable)")
     p.add_argument("--overlay", help="second result file drawn over the first")
     p.add_argument("--labels", help="legend texts A,B for the file and the overlay")
     p.add_argument("--title", help="title over the whole figure")

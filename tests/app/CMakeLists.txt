@@ -68,3 +68,12 @@ file(GLOB rubsim_study_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/st
 add_test(NAME app_check_examples
          COMMAND rubsim check ${rubsim_example_scenarios} ${rubsim_study_files})
 set_tests_properties(app_check_examples PROPERTIES TIMEOUT 120 LABELS example)
+
+# Result files (docs/hdf5-layout.md): the layout against its table, byte-reproducible files (cmp),
+# the rub state streamed (a live SWMR reader sees it grow), SIGINT / SIGTERM / SIGKILL mid-run
+# and a second signal, on the 12 mm rig's rub scenarios.
+add_test(NAME app_result_files
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_result_files.py
+                 $<TARGET_FILE:rubsim> ${PROJECT_SOURCE_DIR}/examples
+                 ${PROJECT_SOURCE_DIR}/docs/hdf5-layout.md ${CMAKE_CURRENT_BINARY_DIR}/result_files)
+set_tests_properties(app_result_files PROPERTIES TIMEOUT 900 LABELS scripts)

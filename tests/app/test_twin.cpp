@@ -8,6 +8,7 @@
 #include "app/rotor_scenario.h"
 #include "app/rub_analysis.h"
 #include "engine/h5_series.h"
+#include "rotor/rub_observer.h"
 #include "rotor/rub_state.h"
 
 using namespace rubsim;
@@ -66,9 +67,19 @@ TEST_CASE("twin comparison: peak, mean and peak after the first revolution from 
 TEST_CASE("twin comparison: the history read back from observers/rotor_phase is the one written",
           "[app][rub]") {
   const std::string path = std::string(RUBSIM_TEST_OUTPUT_DIR) + "/twin_rotor_phase.h5";
-  { H5Writer w(path); }  // an empty result file
   const rotor::RubHistory h = synthetic(1.0);
-  write_rub_state(path, h, rotor::classify_rub(h));
+  {  // observers/rotor_phase as the rub-state observer writes it (rotor/rub_observer.h)
+    H5Writer w(path);
+    std::vector<std::string> labels = rotor::rotor_phase_labels();
+    labels.insert(labels.begin(), "time");
+    const int id = w.add_series("observers/rotor_phase", "rotor phase", labels);
+    w.start_swmr();
+    for (size_t k = 0; k < h.t.size(); ++k) {
+      const double row[8] = {h.t[k], h.x[k], h.y[k], 0.0, 0.0, h.gamma[k], h.la_N[k],
+                             static_cast<double>(h.contact[k])};
+      w.append(id, row, 8);
+    }
+  }
   const rotor::RubHistory back = rotor_phase_from_h5(path);
   REQUIRE(back.t.size() == h.t.size());
   for (size_t k = 0; k < h.t.size(); k += 37) {

@@ -7,7 +7,7 @@ rubsim_add_test(test_rotor_linear SOURCES test_linear_rotor.cpp LIBS rubsim_roto
 # The rotor as an engine element; test_rotor_alloc.cpp uses the allocation counter.
 rubsim_add_test(test_rotor_element
   SOURCES test_rotor_element.cpp test_ring_rub.cpp test_craig_bampton_time.cpp test_rig_models.cpp
-          test_rotor_alloc.cpp $<TARGET_OBJECTS:rubsim_malloc_counter>
+          test_rotor_gravity.cpp test_rotor_alloc.cpp $<TARGET_OBJECTS:rubsim_malloc_counter>
   LIBS rubsim_rotor_element)
 # Rub-state classification: the kernel on synthetic orbits, and classified simulations.
 rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_sim.cpp

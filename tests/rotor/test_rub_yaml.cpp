@@ -1,6 +1,6 @@
 // The uncontrolled rub scenarios as scenario files (examples/rig*_uncontrolled.yaml, the
 // `rub_scenario` section of app/rotor_scenario.h) and the rub state of a run written to HDF5
-// (app/rotor_scenario.h RunRubAnalysis, docs/hdf5-layout.md "Rub state"):
+// (rotor/rub_observer.h RubStateObserver, docs/hdf5-layout.md "Rub state"):
 //   - each example file builds the model of its C++ preset: the same states, step for step
 //     (method equivalence: two routes to one model);
 //   - strict errors with file:line:col, as the rest of the reader;
@@ -23,6 +23,7 @@
 #include "engine/h5_series.h"
 #include "engine/simulate.h"
 #include "engine/step.h"
+#include "rotor/rub_observer.h"
 #include "rotor/rub_scenarios.h"
 #include "tests/support/files.h"
 
@@ -159,11 +160,12 @@ rub_scenario:
   CHECK(m.find_frame("ring/edge-") >= 0);
   CHECK(m.loads.size() == 1);
   CHECK(m.loads[0].shape.t0 == 0.005);
-  const RunRubAnalysis rub(m);
-  REQUIRE(rub.active());
-  CHECK(rub.recipe().contacts.size() == 3);
-  CHECK(rub.recipe().delta0 == Approx(0.3e-3));
-  CHECK(rub.recipe().disk_frame == m.contacts[0].frame1);
+  const Data md = make_data(m);
+  const rotor::RubStateObserver::State* rub = rotor::find_rub_state(m, md);
+  REQUIRE(rub != nullptr);
+  CHECK(rub->recipe.contacts.size() == 3);
+  CHECK(rub->recipe.delta0 == Approx(0.3e-3));
+  CHECK(rub->recipe.disk_frame == m.contacts[0].frame1);
 }
 
 TEST_CASE("rub yaml: bad input gives one line with the place and the quantity",
@@ -227,16 +229,14 @@ TEST_CASE("rub yaml: the rub state of a hammer run in HDF5 is the classification
   over.t_end = 0.45;  // 4 revolutions after the hammer at 0.05 s
   const Model model = parse_scenario(with_t0(slurp(path), "0.05"), path, over);
   const std::string h5 = output_file("hammer.h5");
-  RunRubAnalysis rub(model);
-  REQUIRE(rub.active());
   Data data = make_data(model);
+  REQUIRE(rotor::find_rub_state(model, data) != nullptr);
   RunOptions run;
   run.output_path = h5;
-  run.observer = rub.observer();
   simulate(model, data, run);
-  const std::string summary = rub.finish(h5);
+  const std::string summary = run_rub_summary(model, data);
   CHECK_THAT(summary, Contains("final backward whirl"));
-  const rotor::RubClassification& c = rub.classification();
+  const rotor::RubClassification c = rotor::find_rub_state(model, data)->classifier->result();
   REQUIRE(c.revolutions.size() == 4);
 
   const Eigen::MatrixXd states = read_series(h5, "observers/rub_state");
@@ -444,15 +444,12 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
   const std::string path = kExamples + "rig12_500rpm_controlled.yaml";
   auto last_revolution = [&](const std::string& text) {
     const Model model = parse_scenario(text, path);
-    RunRubAnalysis rub(model);
-    REQUIRE(rub.active());
     Data data = make_data(model);
-    RunOptions run;
-    run.observer = rub.observer();
-    simulate(model, data, run);
-    rub.finish("");
-    REQUIRE(!rub.classification().revolutions.empty());
-    return rub.classification().revolutions.back();
+    REQUIRE(rotor::find_rub_state(model, data) != nullptr);
+    simulate(model, data, RunOptions{});
+    const rotor::RubClassification c = rotor::find_rub_state(model, data)->classifier->result();
+    REQUIRE(!c.revolutions.empty());
+    return c.revolutions.back();
   };
   const std::string set_valued = slurp(path);
   auto hunt_crossley = [&](const std::string& slip) {
@@ -490,14 +487,10 @@ TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular
     const Model model = parse_scenario(replaced(slurp(path), "order: 1, phase: 0, ramp: 0}",
                                                 "order: 1, phase: " + phase + ", ramp: 0}"),
                                        path);
-    RunRubAnalysis rub(model);
-    REQUIRE(rub.active());
     Data data = make_data(model);
-    RunOptions run;
-    run.observer = rub.observer();
-    simulate(model, data, run);
-    rub.finish("");
-    const rotor::RubClassification& c = rub.classification();
+    REQUIRE(rotor::find_rub_state(model, data) != nullptr);
+    simulate(model, data, RunOptions{});
+    const rotor::RubClassification c = rotor::find_rub_state(model, data)->classifier->result();
     REQUIRE(c.revolutions.size() >= 20);
     int full = 0;
     for (const rotor::RevolutionStats& r : c.revolutions)
@@ -535,8 +528,6 @@ TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [
         replaced(slurp(path), "order: 1, phase: 0, ramp: 0}",
                  "order: 1, phase: " + exciter_phase + ", ramp: 0}"),
         path);
-    RunRubAnalysis rub(model);
-    REQUIRE(rub.active());
     const int disk = model.find_frame("rotor/node15");
     REQUIRE(disk >= 0);
     int rub_contact = -1;
@@ -546,17 +537,16 @@ TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [
     Result r;
     Data data = make_data(model);
     RunOptions o;
-    o.observer = rub.observer([&](const Model& m, const Data& d) {
+    o.observer = [&](const Model& m, const Data& d) {
       if (d.t < 1.3) return;  // the last 0.3 s
       const Eigen::Vector3d p = d.frames[static_cast<size_t>(disk)].r;
       r.late_deflection = std::max(r.late_deflection, std::hypot(p.x(), p.y()));
       const double la = average_force(m, d, m.contact_row[static_cast<size_t>(rub_contact)]);
       r.late_min_force = std::min(r.late_min_force, la);
       r.late_max_force = std::max(r.late_max_force, la);
-    });
+    };
     simulate(model, data, o);
-    rub.finish("");
-    r.c = rub.classification();
+    r.c = rotor::find_rub_state(model, data)->classifier->result();
     if (!model.controllers.empty())
       r.activations =
           static_cast<const control::CascadeState&>(*data.controllers[0].state).trajectory.activations;

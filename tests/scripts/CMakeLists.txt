@@ -75,3 +75,10 @@ add_test(NAME scripts_fuzz_sweeps
                  --rubsim $<TARGET_FILE:rubsim> --command check --every 2
                  --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
 set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
+
+# scripts/demo (the README's main command) as CI runs it: the twin pair of [T 4.2.2] shortened to
+# 1.2 s (the load at 1.0 s), the twin comparison printed, the PNG checked to exist and be no blank.
+add_test(NAME scripts_demo
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_demo.py
+                 ${PROJECT_SOURCE_DIR}/scripts $<TARGET_FILE:rubsim> ${scripts_out}/demo 1.2)
+set_tests_properties(scripts_demo PROPERTIES TIMEOUT 600 LABELS scripts)
