@@ -9,6 +9,8 @@
   sigkill      SIGKILL: the file opens in SWMR mode, the streamed observers have rows up to the
                last flush
   twice        a second signal ends the run at once (killed by that signal)
+  sweep        SIGINT during `rubsim sweep`: exit 130, only finished cases recorded, no partial
+               file, no summary (a rerun resumes at the interrupted case)
 
 Usage: test_result_files.py RUBSIM EXAMPLES_DIR LAYOUT_MD OUT_DIR [TEST...]
 """
@@ -236,8 +238,44 @@ def test_twice():
           "a second signal ends the run at once (killed by a signal: %s)" % p.returncode)
 
 
+def test_sweep():
+    """SIGINT during `rubsim sweep`: exit 130, the finished cases recorded, the running one not
+    (no record, no partial file), no summary; the records are what a resumed sweep reads."""
+    folder = os.path.join(OUT, "sweep_out")
+    subprocess.run(["rm", "-rf", folder])
+    sweep = os.path.join(OUT, "interrupt.sweep.yaml")
+    with open(sweep, "w") as f:
+        f.write("base: %s\nparameters:\n  - name: t_end\n    unit: s\n"
+                "    values: [0.3, 0.6, 0.6, 0.6]\n    path: options.t_end\n" % os.path.abspath(UNCONTROLLED))
+    p = subprocess.Popen([RUBSIM, "sweep", sweep, "-o", folder, "-j", "1"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = os.path.join(folder, "cases", "case_0000.done")
+    t0 = time.time()
+    while not os.path.exists(first) and p.poll() is None and time.time() - t0 < 240:
+        time.sleep(0.05)
+    time.sleep(0.3)  # case 1 is running
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    check(p.returncode == 130, "sweep: SIGINT exits 130 (%s; %s)" % (p.returncode, err.strip()[-200:]))
+    check("interrupted" in err and "resume" in err, "sweep: says it was interrupted and how to "
+          "resume")
+    cases = sorted(os.listdir(os.path.join(folder, "cases")))
+    done = [c for c in cases if c.endswith(".done")]
+    check(done == ["case_0000.done"], "sweep: only the finished case is recorded (%s)" % cases)
+    check(not any(c.endswith(".part") for c in cases), "sweep: no partial case file left")
+    check(not os.path.exists(os.path.join(folder, "summary.h5")), "sweep: no summary written")
+    r = subprocess.run([RUBSIM, "sweep", sweep, "-o", folder, "-j", "1", "--quiet"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0 and os.path.exists(os.path.join(folder, "summary.h5")),
+          "sweep: the rerun resumes and completes (exit %d; %s)" % (r.returncode,
+                                                                    r.stderr.strip()[-200:]))
+    with h5py.File(os.path.join(folder, "summary.h5"), "r") as f:
+        status = [text(x) for x in f["summary/status"][:]]
+        check(status == ["ok"] * 4, "sweep: every case ok after the resume (%s)" % status)
+
+
 TESTS = {"layout": test_layout, "reproducible": test_reproducible, "sigint": test_sigint,
-         "sigterm": test_sigterm, "sigkill": test_sigkill, "twice": test_twice}
+         "sigterm": test_sigterm, "sigkill": test_sigkill, "twice": test_twice, "sweep": test_sweep}
 
 os.makedirs(OUT, exist_ok=True)
 for name in ONLY or TESTS:
