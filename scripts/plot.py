@@ -49,8 +49,8 @@ in the root attribute `rubsim model`.
 The rotor centre at the bearing comes from --node-frame (frames/NAME/data, columns x, y), from
 --body NAME (--columns X,Y: indices or label text; default the x, y columns), from the contact's
 frame1 body in the stored scenario (a planar disk in a ring), or, for rub scenarios
-(`rub_scenario` in the stored scenario: a finite-element rotor `objects/rotor`, the linear body's
-q = (u_x, u_y, beta_x, beta_y, phi) per node), from the node N of the auxiliary-bearing disk:
+(`rub_scenario` in the stored scenario: a finite-element rotor `objects/rotor` with the columns
+`node<i> u_x [m]`, `node<i> u_y [m]` of its physical nodes), from the node N of the auxiliary-bearing disk:
 --node N, or found as the node whose (u_x, u_y) minus the rotor centre relative to the ring
 (observers/rotor_phase) is a point fixed on the ring body (objects/ring, objects/*/ring, or none
 for a fixed ring) at every row. The ring centre is then that point.
