@@ -1,5 +1,6 @@
 #include "rotor/rotor_element.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -199,6 +200,22 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
                          translation, rotation, true);
   }
 
+  // Physical displacements of the disk nodes a reduced model does not keep (observers/<name>/nodes).
+  {
+    std::vector<RotorNodesObserver::Node> nodes;
+    for (const Disk& d : rotor.definition.disks) {
+      if (linear.node_is_physical(d.node)) continue;
+      bool listed = false;
+      for (const auto& n : nodes) listed = listed || n.node == d.node;
+      if (listed) continue;
+      nodes.push_back({d.node, row_of(linear, dof_index(d.node, NodeDof::kUx)),
+                       row_of(linear, dof_index(d.node, NodeDof::kUy))});
+    }
+    std::sort(nodes.begin(), nodes.end(), [](const auto& a, const auto& c) { return a.node < c.node; });
+    if (!nodes.empty())
+      b.add_observer(std::make_shared<RotorNodesObserver>(name, h.body, std::move(nodes)));
+  }
+
   // (U1, U2) of the disks.
   if (options.disk_unbalance) {
     std::vector<RotorSpinForce::Term> terms;
@@ -210,6 +227,48 @@ RotorHandle add_rotor(ModelBuilder& b, const std::string& name, const Rotor& rot
           name + "/unbalance", h.body, std::move(terms), options.unbalance_shape));
   }
   return h;
+}
+
+std::vector<ObserverSeries> RotorNodesObserver::series(const Model& model) const {
+  (void)model;
+  ObserverSeries s;
+  s.group = "observers/" + rotor_ + "/nodes";
+  s.description = "rotor '" + rotor_ + "': physical displacements of the nodes the reduced "
+                  "coordinates do not keep (q = T x)";
+  for (const Node& n : nodes_) {
+    s.labels.push_back("node" + std::to_string(n.node) + " u_x [m]");
+    s.labels.push_back("node" + std::to_string(n.node) + " u_y [m]");
+  }
+  return {s};
+}
+
+namespace {
+/// The row buffer of a RotorNodesObserver (sized once).
+struct NodesRow final : ObserverState {
+  std::vector<double> values;
+};
+}  // namespace
+
+std::unique_ptr<ObserverState> RotorNodesObserver::make_state(const Model& model) const {
+  (void)model;
+  auto state = std::make_unique<NodesRow>();
+  state->values.assign(1 + 2 * nodes_.size(), 0.0);
+  return state;
+}
+
+void RotorNodesObserver::observe(const Model& model, const Data& data, ObserverState& state,
+                                 ObserverRows& rows) const {
+  std::vector<double>& v = static_cast<NodesRow&>(state).values;
+  const int offset = model.bodies[static_cast<std::size_t>(body_)].q_offset;
+  v[0] = data.t;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    double x = 0.0, y = 0.0;
+    for (const auto& [k, w] : nodes_[i].wx) x += w * data.q(offset + k);
+    for (const auto& [k, w] : nodes_[i].wy) y += w * data.q(offset + k);
+    v[1 + 2 * i] = x;
+    v[2 + 2 * i] = y;
+  }
+  rows.append(0, v.data(), static_cast<int>(v.size()));
 }
 
 int node_frame(const RotorHandle& rotor, int node) {

@@ -78,6 +78,30 @@ struct RotorHandle {
   LinearRotor linear;           ///< the coordinates x (q = T x)
 };
 
+/// The physical displacements u_x, u_y [m] of nodes that are not coordinates of a reduced rotor
+/// (the disks' interior nodes of a Craig-Bampton model), q = T x row by row: the observer series
+/// observers/<rotor>/nodes (columns "node<i> u_x [m]", "node<i> u_y [m]"). add_rotor adds it for
+/// every disk node that is not physical in x.
+class RotorNodesObserver final : public Observer {
+ public:
+  struct Node {
+    int node = -1;
+    std::vector<std::pair<int, double>> wx, wy;  ///< rows of T: (local coordinate, weight)
+  };
+  RotorNodesObserver(std::string rotor, int body, std::vector<Node> nodes)
+      : rotor_(std::move(rotor)), body_(body), nodes_(std::move(nodes)) {}
+  std::string name() const override { return rotor_ + "/nodes"; }
+  std::vector<ObserverSeries> series(const Model& model) const override;
+  std::unique_ptr<ObserverState> make_state(const Model& model) const override;
+  void observe(const Model& model, const Data& data, ObserverState& state,
+               ObserverRows& rows) const override;
+
+ private:
+  std::string rotor_;
+  int body_ = -1;
+  std::vector<Node> nodes_;
+};
+
 /// A spin-locked force element: (U1, U2) unbalances and (U3) synchronous loads on the nodes of a
 /// rotor body. add_h allocates nothing.
 class RotorSpinForce : public ForceElement {

@@ -113,6 +113,9 @@ def test_layout():
         labels = [text(x) for x in f["objects/rotor/data"].attrs["Column Label"]]
         check("node15 u_x [m]" in labels and any(x.startswith("mode bending") for x in labels),
               "reduced rotor: node and mode columns (%s ...)" % labels[1:4])
+        nodes = [text(x) for x in f["observers/rotor/nodes/data"].attrs["Column Label"]]
+        check(any(re.match(r"node\d+ u_x \[m\]$", x) for x in nodes),
+              "reduced rotor: its interior disk nodes' displacements (%s)" % nodes[1:])
         sensors = [text(x) for x in f["observers/sensors/data"].attrs["Column Label"]]
         check(all(x.endswith("]") for x in sensors[1:]), "sensors carry units: %s" % sensors[1:4])
     full = os.path.join(OUT, "layout_full.h5")
