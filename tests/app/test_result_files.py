@@ -226,6 +226,10 @@ def test_sigkill():
     p.communicate(timeout=60)
     check(p.returncode == -signal.SIGKILL, "killed by SIGKILL (%s)" % p.returncode)
     check_closed_file(path, swmr=True)
+    png = os.path.join(OUT, "killed_orbit.png")
+    r = run(["plot", path, "--what", "orbit,rubstate", "-o", png])
+    check(r.returncode == 0 and os.path.getsize(png) > 10000,
+          "rubsim plot --what orbit,rubstate on the killed file (%s)" % r.stderr.strip()[-200:])
 
 
 def test_twice():

@@ -1,4 +1,5 @@
 // Tests of the HDF5 time-history writer (engine/h5_series.h): the h5plotserie layout (H1)-(H4),
+// no object timestamps (H5), table columns (H6),
 // buffering across many fills, a SWMR reader in another process during the run, the rows left
 // by a killed writer, no allocation in append(), heap use independent of the rows written, and
 // error messages that name the group.
@@ -266,6 +267,52 @@ TEST_CASE("H5Writer file follows the h5plotserie / SWMR layout", "[h5]") {
     H5Idec_ref(id);
   }
   H5Fclose(f);
+}
+
+TEST_CASE("H5Writer stores no object timestamps (H5) and writes table columns (H6)", "[h5]") {
+  TempFile file("columns");
+  {
+    H5Writer writer(file.path);
+    writer.add_series("objects/ball", "ball", kBallLabels, 32);
+    writer.write_column("summary/peak_force", std::vector<double>{1.5, -2.0, 3.25});
+    writer.write_column("summary/case", std::vector<std::int64_t>{0, 1, 2});
+    writer.write_column("summary/state", std::vector<std::string>{"ok", "failed", ""});
+    writer.set_attribute("summary/peak_force", "unit", "N");
+    CHECK_THROWS_WITH(writer.write_column("summary/case", std::vector<std::int64_t>{3}),
+                      Catch::Contains("column 'summary/case'") &&
+                          Catch::Contains("exist"));
+    writer.start_swmr();
+  }
+  const hid_t f = H5Fopen(file.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  // Every object's access, modification, change and birth times are 0: not tracked.
+  for (const char* object : {"/", "/objects", "/objects/ball", "/objects/ball/data", "/summary",
+                             "/summary/peak_force", "/summary/state"}) {
+    INFO(object);
+    H5O_info_t info;
+    REQUIRE(H5Oget_info_by_name2(f, object, &info, H5O_INFO_TIME, H5P_DEFAULT) >= 0);
+    CHECK(info.atime == 0);
+    CHECK(info.mtime == 0);
+    CHECK(info.ctime == 0);
+    CHECK(info.btime == 0);
+  }
+  double values[3] = {0, 0, 0};
+  const hid_t d = H5Dopen2(f, "/summary/peak_force", H5P_DEFAULT);
+  REQUIRE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values) >= 0);
+  CHECK(values[0] == 1.5);
+  CHECK(values[1] == -2.0);
+  CHECK(values[2] == 3.25);
+  const hid_t type = H5Dget_type(d);
+  CHECK(H5Tget_class(type) == H5T_FLOAT);
+  H5Tclose(type);
+  H5Dclose(d);
+  const hid_t c = H5Dopen2(f, "/summary/case", H5P_DEFAULT);
+  const hid_t ctype = H5Dget_type(c);
+  CHECK(H5Tget_class(ctype) == H5T_INTEGER);
+  H5Tclose(ctype);
+  H5Dclose(c);
+  H5Fclose(f);
+  CHECK(read_string_attribute(file.path, "summary/peak_force", "unit") == "N");
 }
 
 TEST_CASE("H5Writer keeps every row across many buffer fills and flushes", "[h5]") {
