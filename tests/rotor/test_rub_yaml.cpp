@@ -261,7 +261,8 @@ TEST_CASE("rub yaml: the rub state of a hammer run in HDF5 is the classification
 
   // The phase of the rotor centre: wrapped into (-pi, pi], unwrapped falling by r_w turns.
   const Eigen::MatrixXd phase = read_series(h5, "observers/rotor_phase");
-  REQUIRE(phase.rows() == static_cast<Eigen::Index>(rub.samples()));
+  REQUIRE(phase.rows() ==
+          static_cast<Eigen::Index>(rotor::find_rub_state(model, data)->samples));
   CHECK(phase.col(3).maxCoeff() <= 3.14159265358979323846);
   CHECK(phase.col(3).minCoeff() > -3.14159265358979323846);
   const rotor::RevolutionStats& last = c.revolutions.back();
