@@ -644,7 +644,14 @@ std::string format_run_rub_summary(const rotor::RubClassification& c, double del
 std::string run_rub_summary(const Model& model, const Data& data) {
   const rotor::RubStateObserver::State* s = rotor::find_rub_state(model, data);
   if (s == nullptr || s->samples < 2) return "";
-  if (!s->error.empty()) return "rub state:             not classified: " + s->error + "\n";
+  if (!s->error.empty()) {
+    std::ostringstream m;
+    m << "rub state:             not classified: " << s->error << "\n";
+    if (s->revolutions_written > 0)
+      m << "  observers/rub_state holds the " << s->revolutions_written
+        << " revolutions classified before\n";
+    return m.str();
+  }
   return format_run_rub_summary(s->classifier->result(), s->recipe.delta0);
 }
 

@@ -26,7 +26,7 @@ def check(ok, what):
 
 
 check(r.returncode == 0, "scripts/demo exits 0 (%d)" % r.returncode)
-for word in ("peak", "mean", "deflection", "reduction", "rub state"):
+for word in ("peak force", "mean force", "peak deflection", "reduction", "dominant state"):
     check(word in r.stdout.lower(), "the twin comparison names '%s'" % word)
 png = os.path.join(out, "rig12_500rpm.png")
 check(os.path.isfile(png), "%s exists" % png)

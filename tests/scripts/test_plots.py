@@ -153,8 +153,8 @@ for path, ring in ((rub_u, "objects/ring"), (rub_c, None)):
                   % (path, err))
         else:
             lab, sn = table(f, "observers/sensors")
-            world = sn[:, [lab.index("sensors/rotor y"), lab.index("sensors/rotor z")]]
-            ring_s = sn[:, [lab.index("sensors/ring y"), lab.index("sensors/ring z")]]
+            world = sn[:, [lab.index("sensors/rotor y [m]"), lab.index("sensors/rotor z [m]")]]
+            ring_s = sn[:, [lab.index("sensors/ring y [m]"), lab.index("sensors/ring z [m]")]]
             err = np.max(np.abs(o.world - world))
             check(err < 1e-15, "%s: world orbit = the rotor displacement sensors (%.3g m)"
                   % (path, err))
@@ -181,9 +181,11 @@ check(rc == 1 and modal in se and "observers/rub_state" in se,
 rc, so, se = run("plot.py", rub_u, "--what", "campbell", "-o", os.path.join(out, "x.png"))
 check(rc == 1 and rub_u in se and "modal/campbell" in se,
       "campbell of a result file: exit 1 naming file and group (rc %d: %s)" % (rc, se.strip()))
+# The disk-in-ring run's classification stops at row 900 (its planar spin angle turns back): the
+# streamed observers/rub_state holds the revolutions before, and they plot.
 rc, so, se = run("plot.py", ring_a, "--what", "rubstate", "-o", os.path.join(out, "x.png"))
-check(rc == 1 and ring_a in se and "observers/rub_state" in se,
-      "rubstate without a rub state: exit 1 naming file and group (rc %d: %s)" % (rc, se.strip()))
+check(rc == 0, "rubstate of the disk-in-ring run: the revolutions before its classification "
+      "stopped (rc %d: %s)" % (rc, se.strip()))
 rc, so, se = run("compare.py", ring_a, os.path.join(out, "missing.h5"), "--contact", "rub")
 check(rc == 1 and "missing.h5" in se, "compare.py missing file: exit 1 (rc %d: %s)"
       % (rc, se.strip()))
@@ -224,7 +226,7 @@ def independent_rub(path, t_split):
         _, ph = table(f, "observers/rotor_phase")
         if "observers/sensors" in f:
             ls, sn = table(f, "observers/sensors")
-            world = sn[:, [ls.index("sensors/rotor y"), ls.index("sensors/rotor z")]]
+            world = sn[:, [ls.index("sensors/rotor y [m]"), ls.index("sensors/rotor z [m]")]]
         else:
             lr, rg = table(f, "objects/ring")
             world = ph[:, 1:3] + rg[:, [lr.index("q[0] [-]"), lr.index("q[1] [-]")]]
