@@ -7,6 +7,7 @@
 //   rubsim sweep SWEEP [-o DIR] [-j N] [--retry-failed] [--quiet]      (app/sweep_command.h)
 //   rubsim runup RESULT [RUNDOWN] --rub SPEC [--bin-width W] [-o CSV]  (app/sweep_command.h)
 //   rubsim plot RESULT --what WHAT -o PNG ... / rubsim compare A B ...  (app/script_commands.h)
+//   rubsim animate RESULT [-o OUT.xdmf] [--scale S] [--t-range A,B]     (app/animate_command.h)
 //   rubsim --version
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
@@ -27,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "app/animate_command.h"
 #include "app/modal_command.h"
 #include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
@@ -298,6 +300,8 @@ int main(int argc, char** argv) {
   rubsim::add_runup_command(app, runup_args);
   rubsim::ScriptArgs script_args;
   rubsim::add_script_commands(app, script_args);
+  rubsim::AnimateArgs animate_args;
+  rubsim::add_animate_command(app, animate_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -316,9 +320,12 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return rubsim::sweep_command(sweep_args);
     if (app.got_subcommand("runup")) return rubsim::runup_command(runup_args);
     if (rubsim::script_command_given(script_args)) return rubsim::script_command(script_args);
+    if (rubsim::animate_command_given(app)) return rubsim::animate_command(animate_args);
   } catch (const rubsim::ScenarioError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const InputError& e) {
+    return fail(kExitBadInput, e.what());
+  } catch (const rubsim::AnimateError& e) {
     return fail(kExitBadInput, e.what());
   } catch (const rubsim::ModelError& e) {
     return fail(kExitBadInput, e.what());

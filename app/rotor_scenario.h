@@ -31,6 +31,7 @@
 #include "engine/time_function.h"
 #include "rotor/rub_scenarios.h"
 #include "rotor/controlled_scenarios.h"
+#include "rotor/linear_rotor.h"
 #include "rotor/rub_state.h"
 #include "rotor/shaft.h"
 
@@ -122,6 +123,20 @@ RotorScenario parse_rotor_scenario(const std::string& text, const std::string& s
 
 /// As parse_rotor_scenario, from the file `path` (messages as read_scenario's).
 RotorScenario read_rotor_scenario(const std::string& path);
+
+/// A rotor as the scenario reader added it to the model (a `rotor` or `rub_scenario` section):
+/// its FE model and its linear-body coordinates, for `rubsim animate` (app/animate_command.h),
+/// which needs the physical DOFs q = T x of every node, reduced model or not.
+struct ScenarioRotor {
+  std::string name;             ///< body name
+  int body = -1;                ///< index of the linear body in the Model
+  rotor::Rotor rotor;           ///< node positions z [m], disks, matrices
+  rotor::LinearRotor linear;    ///< q = T x (full: selection; Craig-Bampton: [E 0; Psi Phi])
+};
+
+/// As parse_scenario, with the rotors the reader added (in file order) in `rotors`.
+Model parse_scenario(const std::string& text, const std::string& source,
+                     std::vector<ScenarioRotor>& rotors);
 
 /// The text of a scenario file (ScenarioError if it cannot be read), as read_scenario reads it.
 std::string read_scenario_text(const std::string& path);

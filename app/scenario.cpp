@@ -43,8 +43,8 @@ struct Place {
 class ScenarioReader {
  public:
   ScenarioReader(const std::string& text, const std::string& source,
-                 const ScenarioOverrides& overrides)
-      : text_(text), source_(source), overrides_(overrides) {}
+                 const ScenarioOverrides& overrides, std::vector<ScenarioRotor>* rotors = nullptr)
+      : text_(text), source_(source), overrides_(overrides), rotors_(rotors) {}
 
   Model read() {
     const YAML::Node root = load_scenario(source_, text_, "at least a `bodies` section");
@@ -381,7 +381,8 @@ class ScenarioReader {
                              "' exists already");
     body_names_.insert(r.name);
     try {
-      rotor::add_rotor(builder_, r.name, r.rotor, r.speed);
+      const rotor::RotorHandle h = rotor::add_rotor(builder_, r.name, r.rotor, r.speed);
+      if (rotors_ != nullptr) rotors_->push_back({r.name, h.body, r.rotor, h.linear});
     } catch (const std::invalid_argument& e) {
       source_.fail(mark, e.what());
     }
@@ -412,6 +413,8 @@ class ScenarioReader {
       source_.fail(mark, std::string("rub_scenario: ") + e.what());
     }
     body_names_.insert("rotor");
+    if (rotors_ != nullptr)
+      rotors_->push_back({"rotor", sc.rig.handle.body, sc.rig.rotor, sc.rig.handle.linear});
     for (int i = 0; i < sc.rig.rotor.n_nodes; ++i)
       if (sc.rig.handle.node_frame[static_cast<size_t>(i)] >= 0)
         add_frame_name("rotor/node" + std::to_string(i), mark);
@@ -512,6 +515,7 @@ class ScenarioReader {
   const std::string& text_;
   Source source_;
   ScenarioOverrides overrides_;
+  std::vector<ScenarioRotor>* rotors_;  ///< where the rotors added go (null: nowhere)
   ModelBuilder builder_;
   YAML::Mark dt_mark_ = YAML::Mark::null_mark(), output_mark_ = YAML::Mark::null_mark();
   std::set<std::string> body_names_, spring_names_, load_names_, joint_names_, contact_names_;
@@ -524,6 +528,12 @@ class ScenarioReader {
 Model parse_scenario(const std::string& text, const std::string& source,
                      const ScenarioOverrides& overrides) {
   return ScenarioReader(text, source, overrides).read();
+}
+
+Model parse_scenario(const std::string& text, const std::string& source,
+                     std::vector<ScenarioRotor>& rotors) {
+  rotors.clear();
+  return ScenarioReader(text, source, {}, &rotors).read();
 }
 
 Model read_scenario(const std::string& path, const ScenarioOverrides& overrides) {

@@ -5,6 +5,8 @@
         [--node N | --body NAME [--columns X,Y] | --node-frame NAME] [--ring NAME]
         [--relative] [--clearance C] [--t-range A,B] [--versus time|speed]
         [--overlay OTHER.h5 --labels A,B] [--title TEXT] [--size W,H] [--dpi D] -o OUT.png
+    /usr/bin/python3 scripts/plot.py RESULT.h5 --what orbit --movie OUT.mp4|OUT.gif
+        [--fps F] [--every N] [--trail T] [--relative] [--t-range A,B] [--size W,H] ...
     /usr/bin/python3 scripts/plot.py FL.h5 --what tracking --overlay PID.h5 --labels FL,PID
         [--disturbed FL_D.h5,PID_D.h5] [--window W] [--t-range A,B] ... -o OUT.png
 
@@ -54,6 +56,15 @@ q = (u_x, u_y, beta_x, beta_y, phi) per node), from the node N of the auxiliary-
 (observers/rotor_phase) is a point fixed on the ring body (objects/ring, objects/*/ring, or none
 for a fixed ring) at every row. The ring centre is then that point.
 
+--movie OUT.mp4|OUT.gif (with --what orbit alone) writes an orbit movie instead of a PNG: per
+frame the orbit of the last --trail seconds (default 0.05), the rotor centre, the clearance
+circle about the ring centre of that row, the contact force la_N as an arrow along the contact
+normal (the longest arrow, the largest force of the movie, is one clearance long), and in the
+title the time, la_N and the rub state of the revolution (observers/rub_state). A frame every N-th
+output row (--every; default the smallest N that gives at most MOVIE_FRAMES frames), played at
+--fps frames per second (default 25); W and H of --size must be even for mp4. MP4 needs Debian's
+ffmpeg (matplotlib's FFMpegWriter), GIF is written with Pillow (python3-pil).
+
 With --overlay, a second file (e.g. the controlled run) is drawn over the first, with the
 legend texts from --labels (default: the file names). --t-range A,B keeps the rows with
 A <= t <= B. Errors (missing file, group or column) name the file and group and exit with status
@@ -90,6 +101,8 @@ NODE_DOFS = 5          # q per FE node: u_x, u_y, beta_x, beta_y, phi (rotor/sha
 NODE_TOL = 1e-9        # [m] the ring point of the right node is fixed to round-off (~1e-16 m)
 STATE_COLOURS = ("#bdbdbd", "#fdae61", "#1a9641", "#d7191c", "#7b3294")  # codes 0..4
 COLOURS = ("C0", "C1", "C2", "C3")
+MOVIE_FRAMES = 300     # default upper bound on the frames of --movie (see --every)
+MOVIE_TRAIL = 0.05     # [s] default trailing orbit of --movie
 
 
 class PlotError(Exception):
@@ -917,6 +930,113 @@ def draw_tracking(fig, rows, labels, a):
             ax.legend(loc="upper left", fontsize=6, ncol=ncol)
 
 
+# ---------------------------------------------------------------------------------------------
+# --movie: the orbit as a movie (matplotlib.animation, Debian's ffmpeg for MP4, Pillow for GIF).
+
+def movie_rows(n, every=None, limit=MOVIE_FRAMES):
+    """Indices of the rows drawn as frames: every N-th of n rows (default: the smallest N that
+    gives at most `limit` frames)."""
+    if every is None:
+        every = max(1, -(-n // limit))
+    if every < 1:
+        raise PlotError("--every must be >= 1 (got %d)" % every)
+    return np.arange(0, n, every)
+
+
+def _movie_writer(path, fps):
+    from matplotlib import animation
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".gif":
+        return animation.PillowWriter(fps=fps)
+    if ext == ".mp4":
+        if not animation.writers.is_available("ffmpeg"):
+            raise PlotError("%s: writing MP4 needs ffmpeg (Debian package ffmpeg; scripts/setup "
+                            "installs it), or write a .gif" % path)
+        return animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+    raise PlotError("--movie %s: the file name must end in .mp4 or .gif" % path)
+
+
+def write_orbit_movie(path, h5, a, size):
+    """The orbit movie of --movie (see the module text); returns the number of frames."""
+    w, h = size
+    if path.lower().endswith(".mp4") and (w % 2 or h % 2):
+        raise PlotError("--size %d,%d: an MP4 needs an even width and height" % (w, h))
+    writer = _movie_writer(path, a.fps)
+    with open_h5(h5) as f:
+        contact = find_contact(f, a.contact) if "links" in f else None
+        o = orbit_of(f, contact, a)
+        xy, frame = o.pick(a.relative)
+        c = clearance_of(f, contact, a.clearance)
+        m = t_mask(o.t, a)
+        if not m.any():
+            raise PlotError("%s: no row in --t-range %g,%g" % (h5, a.t_range[0], a.t_range[1]))
+        t = o.t[m]
+        xy = xy[m]
+        ring = o.ring[m] if (frame.startswith("world") and o.ring is not None) else np.zeros_like(xy)
+        la = np.zeros(len(t))
+        if contact is not None:
+            s = Series(f, contact)
+            la = np.interp(t, s.t, s.col("la_N"))
+        states = None
+        if "observers/rub_state" in f:
+            rs, names = rub_states(f)
+            states = (rs.t, rs.col("t_end"), rs.col("state").astype(int), names)
+    rows = movie_rows(len(t), a.every)
+    fig = plt.figure(figsize=(w / a.dpi, h / a.dpi), dpi=a.dpi)
+    ax = fig.add_subplot(1, 1, 1)
+    span = np.max(np.abs(xy - ring)) if len(xy) else 0.0
+    reach = max(span, c or 0.0) * 1.15 or 1e-3
+    lo = np.min(ring, axis=0) - reach
+    hi = np.max(ring, axis=0) + reach
+    ax.set_xlim(_mm(lo[0]), _mm(hi[0]))
+    ax.set_ylim(_mm(lo[1]), _mm(hi[1]))
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.grid(True, lw=0.3)
+    phi = np.linspace(0, 2 * math.pi, 121)
+    trail, = ax.plot([], [], "-", color=COLOURS[0], lw=0.8, label="orbit (last %g s)" % a.trail)
+    dot, = ax.plot([], [], "o", color=COLOURS[0], ms=4)
+    circle, = ax.plot([], [], "k--", lw=1.0,
+                      label="clearance %.3g mm" % (1e3 * c) if c is not None else None)
+    centre, = ax.plot([], [], "k+", ms=8, label="ring centre")
+    la_max = float(np.max(la)) if len(la) else 0.0
+    arrow_len = c if c is not None else reach / 3
+    arrow = [None]
+    ax.legend(loc="upper right", fontsize=7)
+    with writer.saving(fig, path, a.dpi):
+        for k in rows:
+            m_trail = (t >= t[k] - a.trail) & (t <= t[k])
+            trail.set_data(_mm(xy[m_trail, 0]), _mm(xy[m_trail, 1]))
+            dot.set_data([_mm(xy[k, 0])], [_mm(xy[k, 1])])
+            centre.set_data([_mm(ring[k, 0])], [_mm(ring[k, 1])])
+            if c is not None:
+                circle.set_data(_mm(ring[k, 0] + c * np.cos(phi)), _mm(ring[k, 1] + c * np.sin(phi)))
+            if arrow[0] is not None:
+                arrow[0].remove()
+                arrow[0] = None
+            d = xy[k] - ring[k]
+            r = math.hypot(d[0], d[1])
+            if la[k] > 0.0 and la_max > 0.0 and r > 0.0:
+                n = -d / r  # from the ring wall towards its centre: the force on the rotor
+                L = arrow_len * la[k] / la_max
+                arrow[0] = ax.annotate("", xy=(_mm(xy[k, 0] + L * n[0]), _mm(xy[k, 1] + L * n[1])),
+                                       xytext=(_mm(xy[k, 0]), _mm(xy[k, 1])),
+                                       arrowprops=dict(arrowstyle="->", color="C3", lw=1.5))
+            state = "not classified yet"
+            if states is not None:
+                i = np.flatnonzero((states[0] <= t[k]) & (t[k] < states[1]))
+                if len(i):
+                    code = states[2][i[0]]
+                    state = states[3][code] if 0 <= code < len(states[3]) else str(code)
+            ax.set_title("%st = %.4f s, la_N = %.0f N, rub state: %s\n(%s, %s)"
+                         % ((a.title + ": ") if a.title else "", t[k], la[k], state, o.source,
+                            frame), fontsize=8)
+            writer.grab_frame()
+    plt.close(fig)
+    return len(rows)
+
+
 DRAW = {"orbit": draw_orbit, "force": draw_force, "deflection": draw_deflection,
         "phase": draw_phase, "ring": draw_ring, "rubstate": draw_rubstate,
         "energy": draw_energy, "solver": draw_solver}
@@ -987,8 +1107,17 @@ def main(argv=None):
     p.add_argument("--window", type=float,
                    help="tracking: statistics over the last WINDOW seconds [s] (default: the "
                         "run's own, else 0.2)")
-    p.add_argument("-o", "--output", required=True, help="PNG file to write")
+    p.add_argument("--movie", help="orbit movie OUT.mp4 or OUT.gif instead of a PNG (--what orbit)")
+    p.add_argument("--fps", type=int, default=25, help="--movie: frames per second (default 25)")
+    p.add_argument("--every", type=int,
+                   help="--movie: a frame every N-th output row (default: at most %d frames)"
+                        % MOVIE_FRAMES)
+    p.add_argument("--trail", type=float, default=MOVIE_TRAIL,
+                   help="--movie: trailing orbit [s] (default %g)" % MOVIE_TRAIL)
+    p.add_argument("-o", "--output", help="PNG file to write")
     a = p.parse_args(argv)
+    if not a.output and not a.movie:
+        p.error("give -o OUT.png (or --movie OUT.mp4|OUT.gif with --what orbit)")
     try:
         w, h = (int(v) for v in a.size.split(","))
         if w < 50 or h < 50:
@@ -1003,6 +1132,20 @@ def main(argv=None):
             p.error("--labels needs %d texts for %d files" % (len(files), len(files)))
     else:
         labels = [os.path.basename(x) for x in files] if a.overlay else [None]
+    if a.movie:
+        try:
+            if a.what != ["orbit"] or a.overlay:
+                raise PlotError("--movie draws --what orbit of one file (got --what %s%s)"
+                                % (",".join(a.what), " and --overlay" if a.overlay else ""))
+            if a.fps < 1 or not a.trail > 0:
+                raise PlotError("--fps must be >= 1 and --trail > 0 (got %d, %g)"
+                                % (a.fps, a.trail))
+            n = write_orbit_movie(a.movie, a.h5, a, (w, h))
+        except PlotError as e:
+            print("plot.py: error: %s" % e, file=sys.stderr)
+            return 1
+        print("plot.py: wrote %s (%d frames)" % (a.movie, n))
+        return 0
     try:
         if "campbell" in a.what and len(a.what) > 1:
             raise PlotError("campbell reads the output of `rubsim modal`: draw it alone")
