@@ -75,3 +75,34 @@ add_test(NAME scripts_fuzz_sweeps
                  --rubsim $<TARGET_FILE:rubsim> --command check --every 2
                  --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
 set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
+
+# Animation (issue 26): `rubsim animate` on the short rub run (Craig-Bampton rotor, mounted ring),
+# a short run of the hammer catch on the active auxiliary bearing (full FE rotor, the linkage; to
+# 0.05 s, before the impact) and the disk in a ring; the XDMF resolved with xml.etree + h5py
+# (scripts_animate), read and rendered by ParaView (scripts_animate_paraview), orbit movies
+# counted frame by frame (scripts_movie). The last two are skipped (exit 77, a SKIPPED line)
+# where the optional paraview / ffmpeg packages of scripts/setup are missing.
+add_test(NAME scripts_run_hammer_controlled
+         COMMAND rubsim run ${PROJECT_SOURCE_DIR}/examples/rig12_600rpm_hammer_controlled.yaml
+                 -o ${scripts_out}/hammer_c.h5 --t-end 0.05 --quiet)
+set_tests_properties(scripts_run_hammer_controlled PROPERTIES
+                     FIXTURES_SETUP scripts_hammer TIMEOUT 120 LABELS scripts)
+add_test(NAME scripts_animate
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py $<TARGET_FILE:rubsim>
+                 ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5 ${scripts_out}/ring.h5
+                 ${scripts_out}/rig12_modal.h5 ${scripts_out}/animate)
+set_tests_properties(scripts_animate PROPERTIES
+                     FIXTURES_REQUIRED "scripts_ring;scripts_rub;scripts_hammer" TIMEOUT 300
+                     LABELS scripts)
+add_test(NAME scripts_animate_paraview
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate_paraview.py
+                 $<TARGET_FILE:rubsim> ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5
+                 ${scripts_out}/animate_paraview)
+set_tests_properties(scripts_animate_paraview PROPERTIES
+                     FIXTURES_REQUIRED "scripts_rub;scripts_hammer" TIMEOUT 300
+                     SKIP_RETURN_CODE 77 LABELS scripts)
+add_test(NAME scripts_movie
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_movie.py
+                 ${PROJECT_SOURCE_DIR}/scripts ${scripts_out}/rub_u.h5 ${scripts_out}/movie)
+set_tests_properties(scripts_movie PROPERTIES
+                     FIXTURES_REQUIRED scripts_rub TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS scripts)
