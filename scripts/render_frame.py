@@ -2,7 +2,7 @@
 (docs/animation.md). Run with ParaView's pvpython (Debian paraview, python3-paraview), under
 xvfb-run where there is no display:
 
-    xvfb-run -a pvpython scripts/render_frame.py OUT.xdmf --time T -o FRAME.png
+    xvfb-run -a -s "-screen 0 1024x768x24" pvpython scripts/render_frame.py OUT.xdmf --time T -o FRAME.png
         [--size W,H] [--view iso|axial] [--title TEXT]
 
 The shaft, disks, ring and linkage as lines coloured by the rotor deflection (|u| per node, not

@@ -100,7 +100,7 @@ add_test(NAME scripts_animate_paraview
                  ${scripts_out}/animate_paraview)
 set_tests_properties(scripts_animate_paraview PROPERTIES
                      FIXTURES_REQUIRED "scripts_rub;scripts_hammer" TIMEOUT 300
-                     SKIP_RETURN_CODE 77 LABELS scripts)
+                     SKIP_RETURN_CODE 77 RUN_SERIAL TRUE LABELS scripts)
 add_test(NAME scripts_movie
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_movie.py
                  ${PROJECT_SOURCE_DIR}/scripts ${scripts_out}/rub_u.h5 ${scripts_out}/movie)

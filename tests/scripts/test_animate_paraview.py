@@ -55,11 +55,15 @@ def paraview_read(result, name, steps, extra=()):
     code, so, se = h.run([rubsim, "animate", result, "-o", xdmf, "-q"] + list(extra))
     check(code == 0, "%s: rubsim animate exits 0 (%s)" % (name, se.strip()))
     npz, png = os.path.join(out, name + ".npz"), os.path.join(out, name + ".png")
-    code, so, se = h.run(["xvfb-run", "-a", "pvpython", PV_DUMP, xdmf, npz, png,
-                          ",".join(str(s) for s in steps)])
+    argv = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "pvpython", PV_DUMP, xdmf, npz, png,
+            ",".join(str(s) for s in steps)]
+    code, so, se = h.run(argv)
+    if code not in (0, 1):  # killed by a signal: Xvfb's GLX not ready under load; once more
+        print("note: pvpython exited %d (%s); retrying once" % (code, se.strip().splitlines()[-1:]))
+        code, so, se = h.run(argv)
     if not check(code == 0 and os.path.isfile(npz), "%s: pvpython reads and renders it (%s)"
                  % (name, so.strip().splitlines()[-1] if code == 0 else (so + se).strip()[-600:])):
-        return None, None
+        return None, None, None
     z = np.load(npz)
     blocks = {}
     for key in z.files:
