@@ -1,5 +1,5 @@
 # rubsim: a non-smooth multibody engine for rubbing rotors in active auxiliary bearings.
-# One library target per folder; see docs/design (shared/design.md section 1) for the layering.
+# One library target per layer folder; the layer order is docs/decisions/0008-layers.md.
 cmake_minimum_required(VERSION 3.18)
 project(rubsim VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -21,24 +21,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
+include(GNUInstallDirs)
 
-# SuiteSparse 5 (Debian 12) ships no CMake config: locate CHOLMOD by hand.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-add_library(rubsim_suitesparse INTERFACE)
-target_include_directories(rubsim_suitesparse SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(rubsim_suitesparse INTERFACE ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
-                      ${SUITESPARSECONFIG_LIBRARY})
+# rubsim::hdf5 and rubsim::suitesparse: the same imported targets in the build tree and in the
+# installed package (cmake/rubsim_dependencies.cmake, included by rubsimConfig.cmake too).
+include(cmake/rubsim_dependencies.cmake)
 
-add_library(rubsim_hdf5 INTERFACE)
-target_include_directories(rubsim_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rubsim_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
-target_compile_definitions(rubsim_hdf5 INTERFACE ${HDF5_C_DEFINITIONS})
-
-# Common warning and sanitizer flags for every rubsim target.
+# Common warning and sanitizer flags for every rubsim target (build tree only).
 add_library(rubsim_flags INTERFACE)
 target_compile_options(rubsim_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(RUBSIM_WERROR)
@@ -49,19 +38,38 @@ if(RUBSIM_SANITIZE)
   target_link_options(rubsim_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-include_directories(${PROJECT_SOURCE_DIR})
-if(RUBSIM_NO_MALLOC_CHECK)
-  # One definition for every translation unit (Eigen's check is an inline function).
-  add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
-endif()
+# Shared libraries on request (-DBUILD_SHARED_LIBS=ON); installed programs find them through an
+# RPATH relative to their own folder.
+option(BUILD_SHARED_LIBS "Build the rubsim libraries as shared libraries" OFF)
+file(RELATIVE_PATH rubsim_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${rubsim_bin_to_lib}")
 
+# The version (project()) and, in a git checkout, the commit: base/version.h, `rubsim --version`
+# and the attributes of every result file.
+include(cmake/rubsim_version.cmake)
+
+# One library per layer folder (docs/decisions/0008-layers.md); usage requirements on the
+# targets, headers staged per target so that a layer sees only the layers below it.
+include(cmake/rubsim_targets.cmake)
+
+# The source root as include directory, for tests/ and bench/ only (they reach tests/support and
+# every layer); the libraries and examples/ see the headers of the targets they link.
+add_library(rubsim_source_root INTERFACE)
+target_include_directories(rubsim_source_root INTERFACE ${PROJECT_SOURCE_DIR})
+
+# In layer order (the pkg-config file lists the libraries in the reverse of this order).
+add_subdirectory(base)
 add_subdirectory(contacts)
+add_subdirectory(controller)
 add_subdirectory(engine)
 add_subdirectory(elements)
 add_subdirectory(rotor)
-add_subdirectory(controller)
 add_subdirectory(app)
 add_subdirectory(examples)
+
+# The installed package: rubsimConfig.cmake, rubsimConfigVersion.cmake, rubsimTargets.cmake
+# (imported targets rubsim::engine, ... and the umbrella rubsim::rubsim) and rubsim.pc.
+include(cmake/rubsim_install.cmake)
 
 if(RUBSIM_BUILD_TESTS)
   enable_testing()

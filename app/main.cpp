@@ -28,20 +28,17 @@
 #include <vector>
 
 #include "app/modal_command.h"
-#include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
+#include "app/rub_analysis.h"
 #include "app/scenario.h"
 #include "app/script_commands.h"
 #include "app/sweep.h"
 #include "app/sweep_command.h"
+#include "base/format.h"
+#include "base/version.h"
 #include "engine/data.h"
-#include "engine/format.h"
 #include "engine/model_builder.h"
 #include "engine/simulate.h"
-
-#ifndef RUBSIM_VERSION
-#define RUBSIM_VERSION "unknown"
-#endif
 
 namespace {
 
@@ -284,7 +281,7 @@ int fail(int code, const std::string& message) {
 
 int main(int argc, char** argv) {
   CLI::App app{"rubsim: non-smooth multibody simulation (Moreau time stepping) of rubbing rotors"};
-  app.set_version_flag("--version", std::string("rubsim ") + RUBSIM_VERSION);
+  app.set_version_flag("--version", std::string("rubsim ") + kVersion + " (commit " + kGitCommit + ")");
   app.require_subcommand(1);
   RunArgs run_args;
   add_run_command(app, run_args);

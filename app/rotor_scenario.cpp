@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "app/scenario_yaml.h"
+#include "rotor/model/rub_scenarios.h"
 #include "rotor/rigs.h"
-#include "rotor/rub_scenarios.h"
 
 namespace rubsim {
 
@@ -447,7 +447,7 @@ rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top) {
     positive(c, "alpha", "s/m", o.alpha, true);
     o.v_eps = c.number("v_eps", "m/s", o.v_eps);
     positive(c, "v_eps", "m/s", o.v_eps);
-    if (c.has("slip"))  // (H3) or [T 2.75]'s rotation-only (H3a), contacts/regularised.h
+    if (c.has("slip"))  // (H3) or [T 2.75]'s rotation-only (H3a), elements/regularised.h
       o.friction_slip = c.choice("slip", {"contact-points", "spin"}) == "spin"
                             ? FrictionSlip::kSpin
                             : FrictionSlip::kContactPoints;

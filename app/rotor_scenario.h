@@ -9,7 +9,7 @@
 // <what>"; rotor::build_rotor's checks are placed at the section, disk or bearing they name.
 //
 // The `rub_scenario` section (docs/scenario-format.md, "rub_scenario"): one of the test rigs with
-// its auxiliary-bearing ring, rub contact and excitations (rotor/rub_scenarios.h RubScenarioSpec),
+// its auxiliary-bearing ring, rub contact and excitations (rotor/model/rub_scenarios.h RubScenarioSpec),
 // optionally starting from a preset (`case: rig12_500rpm_uncontrolled`, ...); app/scenario.cpp
 // adds it with rotor::add_rub_scenario in place of a `rotor` section.
 //
@@ -29,8 +29,8 @@
 #include "app/scenario.h"
 #include "engine/data.h"
 #include "engine/time_function.h"
-#include "rotor/rub_scenarios.h"
-#include "rotor/controlled_scenarios.h"
+#include "rotor/model/controlled_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 #include "rotor/rub_state.h"
 #include "rotor/shaft.h"
 
@@ -42,7 +42,7 @@ class MapReader;
 /// left at their defaults (the caller puts the file's `options` in). Throws ScenarioError.
 rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top);
 /// The optional map `rub_scenario.active_bearing`: the ring on the active auxiliary bearing with
-/// the cascade controller (rotor/controlled_scenarios.h) instead of its mount. Returns false when
+/// the cascade controller (rotor/model/controlled_scenarios.h) instead of its mount. Returns false when
 /// absent. Throws ScenarioError.
 bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& options);
 }  // namespace scenario_yaml

@@ -9,8 +9,8 @@
 
 #include "app/scenario.h"
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/h5_series.h"
-#include "engine/stages.h"
 
 namespace rubsim {
 

@@ -17,8 +17,8 @@
 #include "app/rotor_scenario.h"
 #include "app/scenario_yaml.h"
 #include "engine/model_builder.h"
-#include "rotor/rotor_element.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rotor_element.h"
+#include "rotor/model/rub_scenarios.h"
 
 namespace rubsim {
 

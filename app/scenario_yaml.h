@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "app/scenario.h"
-#include "engine/format.h"
+#include "base/format.h"
 #include "engine/time_function.h"
 
 namespace rubsim::scenario_yaml {

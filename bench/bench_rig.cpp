@@ -33,8 +33,8 @@
 
 #include "engine/data.h"
 #include "engine/simulate.h"
-#include "rotor/controlled_scenarios.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/controlled_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 
 using namespace rubsim;
 using namespace rubsim::rotor;

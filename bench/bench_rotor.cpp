@@ -7,12 +7,12 @@
 
 #include <Eigen/SparseLU>
 
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/step.h"
-#include "rotor/rig_models.h"
-#include "rotor/rotor_element.h"
+#include "rotor/model/rig_models.h"
+#include "rotor/model/rotor_element.h"
 
 using namespace rubsim;
 namespace rr = rubsim::rotor;

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/format.h"
+#include "base/format.h"
 
 namespace rubsim::control {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/format.h"
 #include "controller/filters.h"
-#include "engine/format.h"
 
 namespace rubsim::control {
 

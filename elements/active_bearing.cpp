@@ -6,9 +6,9 @@
 #include <cmath>
 #include <memory>
 
+#include "base/format.h"
 #include "elements/elements.h"
-#include "engine/format.h"
-#include "engine/stages.h"
+#include "engine/element.h"
 
 namespace rubsim {
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/format.h"
 #include "engine/data.h"
-#include "engine/format.h"
+#include "engine/element.h"
 #include "engine/model_builder.h"
-#include "engine/stages.h"
 
 namespace rubsim {
 

@@ -1,8 +1,8 @@
 #include "elements/signal_force.h"
 
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/model_builder.h"
-#include "engine/stages.h"
 
 namespace rubsim {
 

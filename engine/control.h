@@ -106,6 +106,65 @@ class Controller {
   }
 };
 
+/// A Controller whose state is a plain struct of the author's: derive from
+/// TypedController<State> and write update() on Eigen views of the measurements and outputs;
+/// make_state, the state casts and the raw pointers are done here. State must be
+/// default-constructible (or override initial_state()).
+///
+///   struct PdState { double last = 0.0; };
+///   class Pd : public TypedController<PdState> {
+///     std::string name() const override { return "pd"; }
+///     void update(double t, const Input& y, Output& u, PdState& s) const override { ... }
+///   };
+template <class State>
+class TypedController : public Controller {
+ public:
+  using Input = Eigen::Map<const Eigen::VectorXd>;  ///< the measurements y (ny values)
+  using Output = Eigen::Map<Eigen::VectorXd>;       ///< the outputs u (nu values; on entry the
+                                                    ///< values held since the last sample)
+  /// One sample at time t [s]. Must not allocate.
+  virtual void update(double t, const Input& y, Output& u, State& state) const = 0;
+  /// A fresh state for a run.
+  virtual State initial_state() const { return State{}; }
+  /// Writes output_labels().size() values of the state (no allocation).
+  virtual void output_values(const State& state, double* values) const {
+    (void)state;
+    (void)values;
+  }
+  /// Lines for the run summary; empty: none.
+  virtual std::string summary_of(const State& state) const {
+    (void)state;
+    return {};
+  }
+  /// The run's state of this controller in a Data (ControllerRun::state).
+  static const State& state_of(const ControllerState& state) {
+    return static_cast<const Holder&>(state).value;
+  }
+
+  std::unique_ptr<ControllerState> make_state() const final {
+    auto holder = std::make_unique<Holder>();
+    holder->value = initial_state();
+    return holder;
+  }
+  void sample(double t, const double* y, int ny, double* u, int nu,
+              ControllerState& state) const final {
+    const Input y_in(y, ny);
+    Output u_out(u, nu);
+    update(t, y_in, u_out, static_cast<Holder&>(state).value);
+  }
+  void output(const ControllerState& state, double* values) const final {
+    output_values(state_of(state), values);
+  }
+  std::string summary(const ControllerState& state) const final {
+    return summary_of(state_of(state));
+  }
+
+ private:
+  struct Holder : ControllerState {
+    State value;
+  };
+};
+
 /// A controller in the model with its period, sensors and output signals.
 struct ControllerSlot {
   std::shared_ptr<const Controller> controller;

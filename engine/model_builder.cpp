@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "engine/format.h"
+#include "base/format.h"
 
 namespace rubsim {
 

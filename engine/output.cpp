@@ -1,7 +1,9 @@
 #include "engine/output.h"
 
 #include <algorithm>
+#include <string>
 
+#include "base/version.h"
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -37,6 +39,10 @@ double row_velocity(const ConstraintRow& row, const Eigen::VectorXd& u) {
 
 Output::Output(const Model& model, const std::string& path) : writer_(path) {
   const Options& o = model.options;
+  // Provenance: the version of rubsim (CMakeLists.txt project()) and the commit it was built
+  // from; the only attributes that differ between builds of one source tree.
+  writer_.set_attribute("", "rubsim version", std::string(kVersion));
+  writer_.set_attribute("", "rubsim commit", std::string(kGitCommit));
   writer_.set_attribute("", "rubsim model", model.description);
   writer_.set_attribute("", "integrator", to_string(o.integrator));
   writer_.set_attribute("", "dt [s]", o.dt);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/model.h"
 
 namespace rubsim {

@@ -1,5 +1,7 @@
-// The stages of one time step (design section 3). Each stage is a free function over
-// (const Model&, Data&); engine/step.cpp calls them in order.
+// The stages of one time step (design section 3), the engine's own header (not installed). Each
+// stage is a free function over (const Model&, Data&); engine/step.cpp calls them in order. The
+// state functions of (S2) that elements and analyses call (evaluate_frames, compute_h,
+// evaluate_constraints) and the element-author functions are in engine/element.h.
 //
 //   (S1)  predict_positions      positions and time where the laws are evaluated
 //   (S1a) predict_force_positions, restore_positions
@@ -21,31 +23,20 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <vector>
 
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/model.h"
 
 namespace rubsim {
 
-/// Thrown by the kStop policy when the contact solver does not converge; what() has the statistics.
-class SolverError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 void predict_positions(const Model& model, Data& data);     // (S1)
 void predict_force_positions(const Model& model, Data& data);  // (S1a)
 void restore_positions(const Model& model, Data& data);     // (S1a) q = q_k, rows' frames
-void evaluate_frames(const Model& model, Data& data);       // (S2) every frame
 /// make_data: the parts of Data::frames that the model fixes (ground frames; DOFs, Jacobians and
 /// the orientation without rotation DOFs of frames on linear bodies), then evaluate_frames.
 void init_frames(const Model& model, Data& data);
-/// Frame kinematics of the listed frames only (indices into Model::frames). No allocation.
-void evaluate_frames(const Model& model, Data& data, const std::vector<int>& which);
-void compute_h(const Model& model, Data& data);             // (S2)
-void evaluate_constraints(const Model& model, Data& data);  // (S2), (S4)
 void factorize(const Model& model, Data& data);             // (S3)
 void free_velocity(const Model& model, Data& data);         // (S5)
 void assemble_delassus(const Model& model, Data& data);     // (S5)
@@ -74,14 +65,5 @@ bool forces_at_predicted_positions(const Model& model);
 
 /// Implicitness of the current integrator: theta for Moreau-Jean, 0 for the explicit schemes.
 double implicit_theta(const Options& options);
-
-/// Adds J^T F + J_R^T M of a frame (force F and torque M, world) to the generalised force h.
-void add_frame_wrench(const FrameState& frame, const Eigen::Vector3d& F, const Eigen::Vector3d& M,
-                      Eigen::VectorXd& h);
-
-/// Kinetic energy 1/2 u^T M u and potential energy of gravity and springs [J] at the current state
-/// (after evaluate_frames). Linear bodies contribute 1/2 q^T K q.
-double kinetic_energy(const Model& model, const Data& data);
-double potential_energy(const Model& model, const Data& data);
 
 }  // namespace rubsim

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/model.h"
 
 namespace rubsim {

@@ -1,6 +1,6 @@
 #include "engine/time_function.h"
 
-#include "engine/format.h"
+#include "base/format.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,12 @@
-# C++ example programs (the YAML scenarios beside them are run by the `rubsim` program).
+# C++ example programs (the YAML scenarios beside them are run by the `rubsim` program). They
+# link the public targets only (no source-root include directory), as a user's program would.
 add_executable(example_rotor_rub rotor_rub.cpp)
-target_link_libraries(example_rotor_rub PRIVATE rubsim_rotor_element rubsim_flags)
+target_link_libraries(example_rotor_rub PRIVATE rubsim_rotor rubsim_flags)
 add_executable(example_rub_scenarios rub_scenarios.cpp)
-target_link_libraries(example_rub_scenarios PRIVATE rubsim_rotor_element rubsim_flags)
+target_link_libraries(example_rub_scenarios PRIVATE rubsim_rotor rubsim_flags)
+# A rotor built from scratch through the public API (rotor/model/rotor_model.h), run by CTest.
+add_executable(example_custom_rotor custom_rotor.cpp)
+target_link_libraries(example_custom_rotor PRIVATE rubsim::rubsim rubsim_flags)
 # A user-written sampled controller (engine/control.h), run by CTest.
 add_executable(example_custom_controller custom_controller.cpp)
 target_link_libraries(example_custom_controller PRIVATE rubsim_controller rubsim_elements rubsim_flags)
@@ -11,6 +15,25 @@ if(RUBSIM_BUILD_TESTS)
   add_test(NAME example_custom_controller
            COMMAND example_custom_controller ${CMAKE_BINARY_DIR}/examples/custom_controller.h5)
   set_tests_properties(example_custom_controller PROPERTIES LABELS example TIMEOUT 120)
+  # The summary force of each C++ rotor example is the largest la_N of its result file.
+  foreach(ex rotor_rub custom_rotor)
+    if(ex STREQUAL "rotor_rub")
+      set(args ${CMAKE_BINARY_DIR}/examples/rotor_rub.h5 0.2 0.5)
+    else()
+      set(args ${CMAKE_BINARY_DIR}/examples/custom_rotor.h5 0.6)
+    endif()
+    add_test(NAME example_${ex}_force_is_file_la_N
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/test_example_force.py
+                     $<TARGET_FILE:example_${ex}> rub ${args})
+    set_tests_properties(example_${ex}_force_is_file_la_N PROPERTIES LABELS example TIMEOUT 300)
+  endforeach()
+  # The installed package: install into a scratch prefix, build examples/consumer against it,
+  # same result file as the in-tree example (tests/scripts/test_consumer.sh).
+  add_test(NAME example_consumer_installed_package
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/scripts/test_consumer.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/consumer-test 0.3)
+  set_tests_properties(example_consumer_installed_package PROPERTIES LABELS example TIMEOUT 600
+                       RUN_SERIAL ON)
 endif()
 
 # Parameter studies (examples/studies, docs/sweeps.md), in CI: the short sweep over the

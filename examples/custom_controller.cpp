@@ -5,10 +5,10 @@
 //
 //   example_custom_controller [output.h5]      default: custom_controller.h5
 //
-// A controller implements rubsim::Controller: name, make_state (its mutable state lives in Data),
-// sample (measurements in, held outputs out; must not allocate), and optionally validate,
-// output_labels and output. The engine samples it every T_c (an integer multiple of dt) and
-// holds its outputs in between (zero-order hold).
+// A controller derives from rubsim::TypedController<State> (engine/control.h): name, update
+// (measurements in, held outputs out, on its own State, which lives in Data; must not allocate),
+// and optionally validate, output_labels and output_values. The engine samples it every T_c (an
+// integer multiple of dt) and holds its outputs in between (zero-order hold).
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -25,23 +25,21 @@ using namespace rubsim;
 namespace {
 
 /// The controller's state: the PID kernel's memory and the last command.
-struct HoldState : ControllerState {
+struct HoldState {
   PidState pid;
   double F = 0.0;
 };
 
-/// Holds the measured position y[0] at x_set with the PID kernel of controller/pid.h.
-class HoldPosition : public Controller {
+/// Holds the measured position y[0] at x_set with the PID kernel of controller/pid.h. A
+/// TypedController (engine/control.h) gets its own state type and Eigen views of the inputs and
+/// outputs: no casts, no raw pointers.
+class HoldPosition : public TypedController<HoldState> {
  public:
   HoldPosition(double x_set, PidGains gains) : x_set_(x_set), gains_(gains) {}
   std::string name() const override { return "hold"; }
-  std::unique_ptr<ControllerState> make_state() const override {
-    return std::make_unique<HoldState>();
-  }
-  void sample(double, const double* y, int, double* u, int, ControllerState& state) const override {
-    auto& s = static_cast<HoldState&>(state);
-    s.F = pid_update(gains_, x_set_, y[0], s.pid);
-    u[0] = s.F;  // held until the next sample
+  void update(double, const Input& y, Output& u, HoldState& s) const override {
+    s.F = pid_update(gains_, x_set_, y(0), s.pid);
+    u(0) = s.F;  // held until the next sample
   }
   void validate(const Model&, int ny, int nu, double period) const override {
     if (ny != 1 || nu != 1)
@@ -50,8 +48,7 @@ class HoldPosition : public Controller {
       throw ModelError("controller 'hold': period must equal the PID's T_c");
   }
   std::vector<std::string> output_labels() const override { return {"F [N]", "integral [m s]"}; }
-  void output(const ControllerState& state, double* values) const override {
-    const auto& s = static_cast<const HoldState&>(state);
+  void output_values(const HoldState& s, double* values) const override {
     values[0] = s.F;
     values[1] = s.pid.integral;
   }

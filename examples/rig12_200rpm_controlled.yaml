@@ -5,7 +5,7 @@
 # the control system stabilizes the rotor after a few revolutions". Dry (mu 0.5). [T] shows no
 # uncontrolled run at this speed (every 12 mm run without control whirled backward [T 4.2]).
 # The ring is on the active auxiliary bearing (the five-body linkage with its two actuators,
-# elements/active_bearing.h) under the cascade at 5 kHz (controller/cascade.h, docs/controller.md);
+# elements/active_bearing.h) under the cascade at 5 kHz (elements/cascade.h, docs/controller.md);
 # measured results: rotor/README.md "Controlled rub scenarios" and docs/validation.md.
 # rubsim (rotor/README.md "Controlled rub scenarios"): synchronous full annular rub in the
 # second (last) revolution, 17.9 N mean, 20.8 N peak (301 N at the catch, la_N:

@@ -1,7 +1,7 @@
 # [T 4.2.2, Figs. 4.7 (b), 4.8 (b)]: the twin of rig12_500rpm_uncontrolled.yaml with the ring on
 # the active auxiliary bearing: the five-body linkage with its two electromagnetic actuators
 # (elements/active_bearing.h, docs/active-bearing.md) and the cascade controller at 5 kHz
-# (controller/cascade.h, docs/controller.md): activation when the rotor deflection exceeds
+# (elements/cascade.h, docs/controller.md): activation when the rotor deflection exceeds
 # r_limit, synchronisation with the orbit and a soft approach, permanent contact at f_perm.
 # [T]: "synchronous full annular rub", the contact force reduced by 96 %, the deflection below
 # the gap.

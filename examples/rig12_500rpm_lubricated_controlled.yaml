@@ -4,7 +4,7 @@
 # little lower, the orbit larger and smoother, the deflection fluctuates less. mu = 0.1 is chosen
 # for a greased steel bushing ([T] gives no value; docs/rig-parameters.md). The ring is on the
 # active auxiliary bearing (the five-body linkage with its two actuators, elements/active_bearing.h)
-# under the cascade at 5 kHz (controller/cascade.h, docs/controller.md); measured results:
+# under the cascade at 5 kHz (elements/cascade.h, docs/controller.md); measured results:
 # rotor/README.md "Controlled rub scenarios" and docs/validation.md. rubsim (rotor/README.md
 # "Controlled rub scenarios"): synchronous full annular rub from the second revolution in contact,
 # 20.7 N mean, 21.9 N peak in the last revolution (26.2 N after the first; 153 N at the catch, la_N

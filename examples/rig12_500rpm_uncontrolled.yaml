@@ -11,7 +11,7 @@
 # the last revolution), deflection 0.52 mm.
 #
 # The same model as the C++ preset rotor::rub_scenario_spec(kRig12SynchronousLoad500rpm)
-# (rotor/rub_scenarios.h; every key is written out here so that it can be edited and swept).
+# (rotor/model/rub_scenarios.h; every key is written out here so that it can be edited and swept).
 options:
   dt: 1.25e-5              # converged: mean and peak contact force within 2 % of dt / 4
                            # (docs/benchmarks.md "Convergence of the rig scenarios"); at 1e-4 the

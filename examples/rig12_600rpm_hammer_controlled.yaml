@@ -1,6 +1,6 @@
 # [T 4.2.5, Figs. 4.17, 4.18]: the twin of rig12_600rpm_hammer_uncontrolled.yaml with the ring on
 # the active auxiliary bearing (elements/active_bearing.h, docs/active-bearing.md) and the cascade
-# at 5 kHz (controller/cascade.h, docs/controller.md). The rotor runs at 600 rpm without contact;
+# at 5 kHz (elements/cascade.h, docs/controller.md). The rotor runs at 600 rpm without contact;
 # at 1.0 s a hammer blow on the big disk drives it into the auxiliary bearing. [T]: the
 # controller switches on just before the first contact, "backward whirling" is avoided, the
 # contact force is reduced by 95 % (3200 N uncontrolled), the deflection by 40 % (0.5 mm

@@ -1,6 +1,6 @@
 # [T 4.1.2, Fig. 4.4]: the twin of rig40_2235rpm_unbalance_uncontrolled.yaml with the ring on the
 # active auxiliary bearing (elements/active_bearing.h) and the cascade at 5 kHz
-# (controller/cascade.h): the 40 mm rotor at 2235 rpm, a suddenly arising unbalance (the magnetic
+# (elements/cascade.h): the 40 mm rotor at 2235 rpm, a suddenly arising unbalance (the magnetic
 # bearing's 500 N synchronous load) at 1.0 s. [T]: uncontrolled partial rub up to 700 N; the
 # controller switches on a few milliseconds after the load and holds synchronous full annular rub,
 # the contact force reduced by 87 %.

@@ -2,14 +2,16 @@
 // 500 rpm, the auxiliary bearing fixed ("without control", [T 4.2]), and at t_load the magnetic
 // bearing switches on a synchronous rotating load that throws the auxiliary-bearing disk into
 // the ring. The run is written to HDF5 (objects/rotor: the rotor DOFs q, u; links/rub: gap,
-// impulses La [N s] and average forces la = La/dt [N]; solver statistics).
+// impulses La [N s] and the forces la_N averaged over each output interval [N], decision 0006;
+// solver statistics). The printed peak force is the largest la_N of the file's rows.
 //
 //   example_rotor_rub [output.h5] [t_load] [t_end]      defaults: rotor_rub.h5 1.0 1.5
 //   example_rotor_rub ci.h5 0.2 0.4                    short run for CI
 //
-// The model is rotor/rig_models.h's rig scenario (parameters in rotor/README.md) plus one
+// The model is rotor/model/rig_models.h's rig scenario (parameters in rotor/README.md) plus one
 // engine ExternalLoad on a node frame; everything else (unbalance, Craig-Bampton reduction,
 // another rig) is an option of RigModelOptions.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -18,7 +20,7 @@
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/simulate.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 #include "rotor/rub_state.h"
 
 using namespace rubsim;
@@ -56,8 +58,9 @@ int main(int argc, char** argv) {
                       std::to_string(t_load) + " s, fixed ring");
     const Model model = b.build();
 
-    // Run with HDF5 output; an observer records the rotor centre at the auxiliary bearing (its
-    // node frame relative to the ring), the spin angle and the contact force for the rub-state
+    // Run with HDF5 output; an observer records, once per output row, the rotor centre at the
+    // auxiliary bearing (its node frame relative to the ring), the spin angle and the contact
+    // force averaged over the row's interval (the la_N of links/rub) for the rub-state
     // classification, revolution by revolution.
     Data data = make_data(model);
     rr::RubHistory history;
@@ -74,10 +77,12 @@ int main(int argc, char** argv) {
       history.y.push_back(r.y());
       history.gamma.push_back(Omega * d.t);
       history.contact.push_back(d.active[static_cast<size_t>(rig.contact)]);
-      history.la_N.push_back(d.La(row) / m.options.dt);
+      history.la_N.push_back(average_force(m, d, row));
     };
     const RunSummary summary = simulate(model, data, run);
     std::printf("%s", format_summary(summary).c_str());
+    std::printf("peak contact force (la_N, output rows): %.1f N\n",
+                *std::max_element(history.la_N.begin(), history.la_N.end()));
     const rr::RubClassification rub = rr::classify_rub(history);
     std::printf("rub state:\n%s", rr::format_rub_summary(rub.summary).c_str());
     std::printf("output: %s\n", path.c_str());

@@ -1,4 +1,4 @@
-// The uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), run and classified revolution by
+// The uncontrolled rub scenarios of [T] (rotor/model/rub_scenarios.h), run and classified revolution by
 // revolution (rotor/rub_state.h): the auxiliary-bearing ring on its stiff, damped mount, the
 // excitation at t_load. Prints, per case, the state of each revolution after t_load and a summary
 // line: final and dominant state, peak and mean contact force after t_load, max rotor deflection
@@ -30,7 +30,7 @@
 
 #include "engine/data.h"
 #include "engine/simulate.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 #include "rotor/rub_state.h"
 
 using namespace rubsim;

@@ -10,13 +10,13 @@
 
 #include "bench/siconos/peer_cases.h"
 #include "bench/siconos/shaft_export.h"
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
 #include "engine/step.h"
-#include "rotor/rig_models.h"
-#include "rotor/rotor_element.h"
+#include "rotor/model/rig_models.h"
+#include "rotor/model/rotor_element.h"
 #include "rotor/shaft.h"
 
 namespace rubsim::peer {

@@ -72,7 +72,7 @@ target_link_libraries(rubsim_siconos INTERFACE ${SICONOS_KERNEL_LIBRARY}
 set(_peer ${PROJECT_SOURCE_DIR}/bench/siconos)
 add_library(rubsim_siconos_peer STATIC
   ${_peer}/rubsim_side.cpp ${_peer}/siconos_side.cpp ${_peer}/compare.cpp)
-target_link_libraries(rubsim_siconos_peer PUBLIC rubsim_rotor_element rubsim_rotor
+target_link_libraries(rubsim_siconos_peer PUBLIC rubsim_source_root rubsim_rotor rubsim_rotor_kernels
                       PRIVATE rubsim_siconos rubsim_flags)
 target_compile_definitions(rubsim_siconos_peer PRIVATE
                            RUBSIM_SICONOS_VERSION="${RUBSIM_SICONOS_VERSION}")

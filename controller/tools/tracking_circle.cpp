@@ -1,7 +1,7 @@
 // tracking_circle: the tracking runs of [T 2.6.1] without contact, written to HDF5 for the figure
 // of docs/validation.md ("Actuator tracking, 50 Hz circle of 0.4 mm") [T Figs. 2.13-2.20].
 //
-// The cascade controller (controller/cascade.h) tracks a prescribed ring target, a circle of
+// The cascade controller (elements/cascade.h) tracks a prescribed ring target, a circle of
 // 0.4 mm at 50 Hz (TR1) [T Table 2.2], on the linkage stand-in of tests/controller/bearing_plant.h
 // (asymmetric_bearing_model(): actuator 61 carries the ring) or, with --plant rig, on the rig's
 // five-body linkage with its magnetic actuators (TrackingPlant::kRigLinkage; forces in

@@ -1,7 +1,7 @@
 # [T 4.1.3, Fig. 4.5]: the controlled twin of rig40_runup.yaml: the 40 mm rig sped up from 2080
 # to 2350 rpm and back in 6 s with the drive's 3rd speed harmonic on the big disk, the ring on the
 # active auxiliary bearing (elements/active_bearing.h) under the cascade at 5 kHz
-# (controller/cascade.h). [T]: the controller holds synchronous full annular rub through the
+# (elements/cascade.h). [T]: the controller holds synchronous full annular rub through the
 # critical range, the contact force -65 %, and switches off when the range is crossed.
 # rubsim: docs/validation.md (the 40 mm rig's control is not reproduced, see there). r_limit is
 # 0.29 mm on the raw orbit, as rig40_2233rpm_controlled.yaml had before its 1x filter (session 5;

@@ -39,7 +39,7 @@ constexpr int kFreqs = 5;
 /// [T Table 3.1] 40 mm modes 1, 2, then [T Table 3.2] 12 mm modes 1, 2, 3 [Hz].
 constexpr std::array<double, kFreqs> kMeasured = {110.0, 367.0, 24.0, 97.0, 231.0};
 constexpr std::array<const char*, kFreqs> kFreqName = {"40/1", "40/2", "12/1", "12/2", "12/3"};
-/// E, G factor of a clamped (rigid) shaft segment; as kHubStiffening in rotor/rig_models.h.
+/// E, G factor of a clamped (rigid) shaft segment; as kHubStiffening in rotor/model/rig_models.h.
 constexpr double kClampStiffening = 1e3;
 /// A clamped segment shorter than this [m] is left out (no element of zero length).
 constexpr double kMinClampLength = 1e-4;

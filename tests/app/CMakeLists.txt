@@ -30,7 +30,7 @@ endforeach()
 # Parameter studies (issue 8): sweep files, `rubsim sweep` locally (-j) and under mpirun, resume
 # after a kill, regime maps of the Jeffcott rotor, run-up / run-down analysis.
 rubsim_add_test(test_app_sweep SOURCES test_sweep.cpp test_sweep_map.cpp test_runup.cpp
-                LIBS rubsim_app_lib rubsim_hdf5)
+                LIBS rubsim_app_lib rubsim::hdf5)
 target_compile_definitions(test_app_sweep PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
                            RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 if(RUBSIM_WITH_MPI AND RUBSIM_MPIEXEC)

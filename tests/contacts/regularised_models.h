@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "contacts/regularised.h"
+#include "elements/regularised.h"
 #include "engine/model_builder.h"
 
 namespace rubsim::test {

@@ -1,4 +1,4 @@
-// The regularised contact (contacts/regularised.h): the law (H2), (H4) on plain inputs; a ball
+// The regularised contact (elements/regularised.h): the law (H2), (H4) on plain inputs; a ball
 // dropped on a plane restitutes close to the e that Hunt & Crossley's alpha = (1 - e) / v_in
 // promises; a resting ball sinks in by (m g / c_c)^(2/3); the smoothed Coulomb force is mu F_N
 // while sliding and proportional to the slip below v_eps; the friction moments of the ring contact
@@ -9,10 +9,10 @@
 #include <cmath>
 #include <string>
 
-#include "contacts/contact_elements.h"
 #include "contacts/geometry.h"
-#include "contacts/regularised.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
+#include "elements/regularised.h"
 #include "engine/data.h"
 #include "engine/stages.h"
 #include "engine/step.h"

@@ -5,7 +5,7 @@
 #include "tests/support/malloc_counter.h"
 #include <cstdlib>
 
-#include "contacts/regularised.h"
+#include "elements/regularised.h"
 #include "engine/data.h"
 #include "engine/step.h"
 #include "tests/support/models.h"

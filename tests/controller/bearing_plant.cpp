@@ -3,7 +3,7 @@
 #include <Eigen/SparseCore>
 #include <stdexcept>
 
-#include "controller/cascade.h"
+#include "elements/cascade.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
 

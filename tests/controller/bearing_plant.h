@@ -1,4 +1,4 @@
-// Test plants for the cascade controller (controller/cascade.h), built with ModelBuilder:
+// Test plants for the cascade controller (elements/cascade.h), built with ModelBuilder:
 //   - the linkage stand-in: a 2-DOF linear body q = (x60, x61) with the M, D, C of a
 //     control::BearingModel, ring centre r_M = J q (read by custom sensors);
 //   - ideal actuators: generalised forces F_j = k_i,lin i_j on DOF j, i_j the current signals the

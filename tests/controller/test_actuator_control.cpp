@@ -8,7 +8,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "controller/actuator_control.h"
-#include "controller/cascade.h"
+#include "elements/cascade.h"
 #include "engine/data.h"
 #include "engine/step.h"
 #include "tests/controller/bearing_plant.h"

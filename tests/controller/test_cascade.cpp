@@ -1,4 +1,4 @@
-// The cascade controller (controller/cascade.h) in closed loop with the engine: the tracking runs
+// The cascade controller (elements/cascade.h) in closed loop with the engine: the tracking runs
 // of [T 2.6.1] (a 50 Hz circle of 0.4 mm, with and without a rotating disturbance of contact
 // size; feedback linearisation against the PID of [T Table 2.3]; run by tracking.h, shared with
 // controller/tools/tracking_circle, which writes them to HDF5 for docs/validation.md), current
@@ -14,7 +14,7 @@
 #include <functional>
 #include <iostream>
 
-#include "controller/cascade.h"
+#include "elements/cascade.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/model_builder.h"

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "controller/cascade.h"
 #include "controller/contact_force_estimate.h"
 #include "controller/filters.h"
+#include "elements/cascade.h"
 #include "engine/data.h"
 #include "engine/step.h"
 #include "tests/controller/bearing_plant.h"

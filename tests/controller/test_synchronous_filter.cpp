@@ -9,8 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "controller/cascade.h"
 #include "controller/synchronous_filter.h"
+#include "elements/cascade.h"
 #include "engine/data.h"
 #include "engine/step.h"
 #include "tests/controller/bearing_plant.h"

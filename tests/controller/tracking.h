@@ -1,4 +1,4 @@
-// The tracking runs of [T 2.6.1] without contact: the cascade controller (controller/cascade.h)
+// The tracking runs of [T 2.6.1] without contact: the cascade controller (elements/cascade.h)
 // with a prescribed ring target on the linkage stand-in of bearing_plant.h, feedback
 // linearisation [T Table 2.4] or the PID [T Table 2.3], without or with a rotating disturbance
 // force of contact size on the ring [T Figs. 2.15, 2.19]. Shared by the Catch2 test
@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "controller/bearing_model.h"
-#include "controller/cascade.h"
+#include "elements/cascade.h"
 #include "tests/controller/bearing_plant.h"
 
 namespace rubsim::test {

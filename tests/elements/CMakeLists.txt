@@ -1,5 +1,5 @@
 # tests of elements/ (and the contact element builders)
-rubsim_add_test(test_elements SOURCES test_elements.cpp LIBS rubsim_elements rubsim_contacts)
+rubsim_add_test(test_elements SOURCES test_elements.cpp LIBS rubsim_elements rubsim_elements)
 # the electromagnetic actuator and the linkage of the active auxiliary bearing (issue 5)
 rubsim_add_test(test_actuator SOURCES test_actuator.cpp LIBS rubsim_elements)
 rubsim_add_test(test_active_bearing SOURCES test_active_bearing.cpp LIBS rubsim_elements)

@@ -4,14 +4,14 @@
 #include <Eigen/SparseLU>
 #include <string>
 
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"
 #include "engine/step.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
+#include "rotor/model/rotor_element.h"
 #include "rotor/rigs.h"
-#include "rotor/rotor_element.h"
 
 namespace rubsim::test {
 

@@ -1,6 +1,6 @@
-// The controlled rub scenarios (rotor/controlled_scenarios.h), short CI variants: the thesis'
+// The controlled rub scenarios (rotor/model/controlled_scenarios.h), short CI variants: the thesis'
 // load cases on the 12 mm rig with the ring on the active auxiliary bearing and the cascade at
-// 5 kHz, against their uncontrolled twins on the stiff mount (rotor/rub_scenarios.h)
+// 5 kHz, against their uncontrolled twins on the stiff mount (rotor/model/rub_scenarios.h)
 // [T 4.2.2], the contact-force estimate [T 4.1] in the steady rub, the robustness to model errors
 // and the hammer blow [T 4.2.5] with the hammer example's trajectory options.
 //
@@ -13,7 +13,7 @@
 
 #include "engine/data.h"
 #include "engine/simulate.h"
-#include "rotor/controlled_scenarios.h"
+#include "rotor/model/controlled_scenarios.h"
 #include "rotor/rub_state.h"
 
 using namespace rubsim;

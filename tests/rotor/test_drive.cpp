@@ -1,4 +1,4 @@
-// The drive (rotor/drive.h): motor inertia, torsional coupling, speed PID [T 2.68, 2.69].
+// The drive (rotor/model/drive.h): motor inertia, torsional coupling, speed PID [T 2.68, 2.69].
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include "engine/data.h"
 #include "engine/model_builder.h"
 #include "engine/step.h"
-#include "rotor/drive.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/drive.h"
+#include "rotor/model/rig_models.h"
 #include "rotor/shaft.h"
 
 using namespace rubsim;

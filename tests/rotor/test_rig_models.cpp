@@ -1,11 +1,11 @@
-// The rig scenarios in C++ (rotor/rig_models.h): the 12 mm and 40 mm rigs build with the ring
+// The rig scenarios in C++ (rotor/model/rig_models.h): the 12 mm and 40 mm rigs build with the ring
 // around the auxiliary-bearing disk, and the 12 mm rig at 500 rpm rubs after the exciter is
 // switched on, with bounded penetration.
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "engine/step.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 #include "tests/support/tolerances.h"
 
 using namespace rubsim;

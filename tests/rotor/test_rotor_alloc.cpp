@@ -8,7 +8,7 @@
 
 #include "engine/data.h"
 #include "engine/step.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 
 
 using namespace rubsim;

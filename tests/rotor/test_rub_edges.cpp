@@ -14,7 +14,7 @@
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/step.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 
 using namespace rubsim;
 using namespace rubsim::rotor;

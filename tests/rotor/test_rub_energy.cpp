@@ -13,7 +13,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
 #include "engine/data.h"
 #include "engine/model_builder.h"

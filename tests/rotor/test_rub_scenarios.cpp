@@ -1,4 +1,4 @@
-// The uncontrolled rub scenarios of [T] (rotor/rub_scenarios.h), short CI variants: the excitation
+// The uncontrolled rub scenarios of [T] (rotor/model/rub_scenarios.h), short CI variants: the excitation
 // at 0.05 s instead of 1.0 s (0.6 s for the 40 mm rig, whose 3rd-order drive excitation ramps in
 // over 0.5 s), 3-6 revolutions after it. Asserted what [T] reports, with the factor 2 on forces
 // that the issue allows (docs/rig-parameters.md, "Uncontrolled rub scenarios", has the full-length
@@ -16,7 +16,7 @@
 #include "engine/data.h"
 #include "engine/simulate.h"
 #include "engine/step.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 
 using namespace rubsim;
 using namespace rubsim::rotor;

@@ -12,7 +12,7 @@
 
 #include "engine/data.h"
 #include "engine/simulate.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 #include "rotor/rub_state.h"
 #include "tests/support/heap.h"
 

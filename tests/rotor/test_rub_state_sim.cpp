@@ -11,9 +11,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "contacts/contact_elements.h"
-#include "contacts/regularised.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
+#include "elements/regularised.h"
 #include "engine/data.h"
 #include "engine/step.h"
 #include "rotor/rub_state.h"

@@ -17,13 +17,13 @@
 
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
-#include "contacts/regularised.h"
-#include "controller/cascade.h"
+#include "elements/cascade.h"
+#include "elements/regularised.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/simulate.h"
 #include "engine/step.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 #include "tests/support/files.h"
 
 using namespace rubsim;

@@ -75,3 +75,16 @@ add_test(NAME scripts_fuzz_sweeps
                  --rubsim $<TARGET_FILE:rubsim> --command check --every 2
                  --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
 set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
+
+# The layer order (docs/decisions/0008-layers.md): the tree follows it, and a deliberate
+# violation in a scratch copy is reported.
+add_test(NAME scripts_layers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py
+                 ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_layers PROPERTIES TIMEOUT 60 LABELS scripts)
+
+# The code of docs/user-guide.md's rotor walkthrough is the compiled examples/custom_rotor.cpp.
+add_test(NAME scripts_user_guide_code
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/doc_code.py
+                 ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
+set_tests_properties(scripts_user_guide_code PROPERTIES TIMEOUT 60 LABELS scripts)

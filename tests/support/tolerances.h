@@ -23,7 +23,7 @@ constexpr double kCondensation = 1e-12;
 /// The accuracy the fclib replays must reach, the Siconos measure (Q6) [-]: issue 7's target.
 constexpr double kFclibError = 1e-8;
 
-// ---- contacts: regularised Hunt-Crossley contact (contacts/regularised.h) -------------------
+// ---- contacts: regularised Hunt-Crossley contact (elements/regularised.h) -------------------
 /// The law (H2), (H4) and the wrenches (H5) against their closed forms: round-off of a few
 /// products of order 1 (measured 0 at printed precision); 1e-12.
 constexpr double kRegularisedLaw = 1e-12;
@@ -234,7 +234,7 @@ constexpr double kRotorRigMesh = 1e-4;
 /// the brief's 1e-3; measured <= 3.3e-6 (torsion 650.408 vs 650.41), i.e. the book's rounding.
 constexpr double kRotorTextbook = 1e-3;
 
-// ---- rotor element (rotor/rotor_element.h, linear_rotor.h, rig_models.h) ---------------------
+// ---- rotor element (rotor/model/rotor_element.h, linear_rotor.h, rig_models.h) ---------------------
 /// Dense generalised eigensolver: |lambda_reduced - lambda_full| / lambda_max for a similarity
 /// transformation (Craig-Bampton with every interior mode): round-off eps ||K|| / ||M||, measured
 /// 1.5e-16 (the 6e-10 relative error of the lowest omega is this absolute round-off); 1e-12.

@@ -1,14 +1,14 @@
-#include "rotor/drive.h"
+#include "rotor/model/drive.h"
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
+#include "base/format.h"
 #include "elements/signal_force.h"
 #include "engine/control.h"
 #include "engine/data.h"
-#include "engine/format.h"
-#include "engine/stages.h"
+#include "engine/element.h"
 
 namespace rubsim::rotor {
 

@@ -23,33 +23,16 @@
 #include <string>
 #include <vector>
 
-#include "contacts/regularised.h"
+#include "elements/regularised.h"
 #include "engine/model.h"
 #include "engine/model_builder.h"
 #include "engine/time_function.h"
+#include "rotor/model/rotor_element.h"
+#include "rotor/model/rotor_model.h"
 #include "rotor/rigs.h"
-#include "rotor/rotor_element.h"
 #include "rotor/shaft.h"
 
 namespace rubsim::rotor {
-
-/// Constant speed profile Omega(t) = Omega [rad/s].
-TimeFunction constant_speed(double Omega);
-
-/// Support of the auxiliary-bearing ring "without control".
-enum class RingSupport {
-  kFixed,           ///< ground frame (rigid, held concentric)
-  kMounted,         ///< ring body (x, y, rotation) on a stiff, damped isotropic mount to ground,
-                    ///< a 3-DOF linear body: mount implicit in the Moreau-Jean theta scheme
-  kMountedSprings,  ///< the same mount as a planar rigid body on four spring-dampers (explicit
-                    ///< in h; kept for comparison: diverges at dt = 1e-4 s, rotor/README.md)
-};
-
-/// Contact law of the rotor-ring rub.
-enum class RubContactLaw {
-  kSetValued,    ///< Signorini + Newton impact + Coulomb (engine contact, design section 4)
-  kHuntCrossley, ///< regularised force element (contacts/regularised.h) [T 2.74, 2.77]
-};
 
 /// Stiffening factor of the shaft inside the auxiliary-bearing disk's hub for edge_planes [-]:
 /// large enough that the hub is rigid against the shaft (1e3: the hub's bending compliance is
@@ -94,13 +77,13 @@ struct RigModelOptions {
   double ring_mount_arm = 0.04;  ///< a [m], attachment radius of the mount springs
   /// Contact law of the rub contact(s): set-valued (Signorini, Newton e, Coulomb mu; the
   /// default) or regularised (Hunt-Crossley c_c delta^(3/2) (1 + 3/2 alpha delta') with
-  /// smoothed Coulomb friction [T 2.74, 2.77], contacts/regularised.h, on the same geometry).
+  /// smoothed Coulomb friction [T 2.74, 2.77], elements/regularised.h, on the same geometry).
   RubContactLaw contact_law = RubContactLaw::kSetValued;
   double c_c = 1e10;     ///< Hunt-Crossley stiffness [N/m^(3/2)]
   double alpha = 0.0;    ///< Hunt-Crossley damping [s/m]
   double v_eps = 1e-3;   ///< smoothed-Coulomb slip velocity [m/s]
   /// Hunt-Crossley only: the slip the friction acts on, (H3) of the contact points (default) or
-  /// [T 2.75]'s rotation-only slip (H3a) of its SIMULINK model (contacts/regularised.h)
+  /// [T 2.75]'s rotation-only slip (H3a) of its SIMULINK model (elements/regularised.h)
   FrictionSlip friction_slip = FrictionSlip::kContactPoints;
   /// [T 5.4] edge planes: besides the mid-plane, the auxiliary-bearing disk meets the ring in its
   /// two edge planes z_d -+ w/2 (w: disk thickness), so that a tilted disk touches first with the
@@ -137,12 +120,16 @@ struct RigModel {
   double ring_radius = 0.0;  ///< ring inner radius [m]
 };
 
-/// Adds the scenario of a rig rotor to a builder (and sets its options), so that callers can add
+/// Adds the scenario of a rig rotor to a builder (and sets its options) through the public rotor
+/// model (add_rotor_model: the preset fills a RotorModelDefinition), so that callers can add
 /// their own elements (loads on node frames, sensors, controllers) before build(); `model` of the
 /// result stays empty. The drive coupling is a torsion spring-damper (Bearing k_phi, d_phi) at
 /// the drive-end bearing node to the motor, which follows Omega(t) exactly (an ideal speed loop).
 /// Throws std::invalid_argument naming the quantity.
 RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& options);
+
+/// The rub law of the options (contact_law, friction, mu, e, c_c, alpha, v_eps, friction_slip).
+RubLaw rub_law(const RigModelOptions& options);
 
 /// One rub contact `name` between the disk frame and the ring frame of `r` (radii
 /// r.disk_radius, r.ring_radius) with the law of `o`: set-valued (friction, mu, e; added to

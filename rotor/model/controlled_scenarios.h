@@ -2,7 +2,7 @@
 // scenario of rub_scenarios.h with the auxiliary-bearing ring on the active auxiliary bearing
 // instead of its mount — the five-body linkage with its electromagnetic actuators
 // (elements/active_bearing.h), the eddy-current probes, load washers and encoder as sensors, and
-// the cascade controller (controller/cascade.h) sampled at 5 kHz [T 3.4]:
+// the cascade controller (elements/cascade.h) sampled at 5 kHz [T 3.4]:
 //
 //   rotor centre (y, z) at the bearing plane   disk node frame position, world x, y
 //   ring centre (y, z)                         ring frame position (the ring's bore centre M)
@@ -26,9 +26,9 @@
 #include <string>
 
 #include "controller/bearing_model.h"
-#include "controller/cascade.h"
 #include "elements/active_bearing.h"
-#include "rotor/rub_scenarios.h"
+#include "elements/cascade.h"
+#include "rotor/model/rub_scenarios.h"
 
 namespace rubsim::rotor {
 

@@ -1,4 +1,4 @@
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 
 namespace rubsim {
 

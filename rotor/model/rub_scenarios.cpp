@@ -1,4 +1,4 @@
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -245,7 +245,7 @@ RubScenario add_rub_scenario(ModelBuilder& b, const RubScenarioSpec& spec) {
         break;
     }
   }
-  b.set_description("rotor/rub_scenarios.h: " + sc.name + ": " + sc.description);
+  b.set_description("rotor/model/rub_scenarios.h: " + sc.name + ": " + sc.description);
   return sc;
 }
 

@@ -28,7 +28,7 @@
 #include "controller/pid.h"
 #include "engine/model_builder.h"
 #include "rotor/linear_rotor.h"
-#include "rotor/rotor_element.h"
+#include "rotor/model/rotor_element.h"
 
 namespace rubsim::rotor {
 

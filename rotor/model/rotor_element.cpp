@@ -1,4 +1,4 @@
-#include "rotor/rotor_element.h"
+#include "rotor/model/rotor_element.h"
 
 #include <cmath>
 #include <memory>

@@ -33,7 +33,7 @@
 
 #include "engine/data.h"
 #include "engine/model.h"
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 #include "rotor/rub_state.h"
 
 namespace rubsim::rotor {

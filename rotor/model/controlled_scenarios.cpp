@@ -1,10 +1,10 @@
-#include "rotor/controlled_scenarios.h"
+#include "rotor/model/controlled_scenarios.h"
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "engine/control.h"
 
 namespace rubsim::rotor {
@@ -99,7 +99,7 @@ ControlledRubScenario add_controlled_rub_scenario(ModelBuilder& b, RubScenarioSp
     co.prescribed_target = [](double) { return control::RingTarget{}; };
   c.controller = b.add_controller(std::make_shared<control::CascadeController>(co), co.T_c, inputs,
                                   {c.bearing.current[0], c.bearing.current[1]});
-  b.set_description("rotor/controlled_scenarios.h: " + spec.name + " on the active auxiliary bearing");
+  b.set_description("rotor/model/controlled_scenarios.h: " + spec.name + " on the active auxiliary bearing");
   return c;
 }
 

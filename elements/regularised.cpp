@@ -1,4 +1,4 @@
-#include "contacts/regularised.h"
+#include "elements/regularised.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/format.h"
 #include "contacts/geometry.h"
-#include "engine/format.h"
-#include "engine/stages.h"
+#include "engine/element.h"
 
 namespace rubsim {
 

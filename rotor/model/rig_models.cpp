@@ -1,11 +1,11 @@
-#include "rotor/rig_models.h"
+#include "rotor/model/rig_models.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "contacts/contact_elements.h"
+#include "elements/contact_elements.h"
 #include "elements/elements.h"
 #include "engine/model_builder.h"
 
@@ -63,13 +63,6 @@ void split_sections(RotorDefinition& def, double z_cut) {
 
 }  // namespace
 
-TimeFunction constant_speed(double Omega) {
-  TimeFunction f;
-  f.kind = TimeFunctionKind::kConstant;
-  f.a = Omega;
-  return f;
-}
-
 RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) {
   require(o.clearance > 0.0 && std::isfinite(o.clearance), "ring clearance must be > 0 m",
           o.clearance, "m");
@@ -117,17 +110,19 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
   r.nodes = rig_nodes(rig, r.rotor);
 
   b.options() = o.options;
-  if (o.cb_bending > 0) {
-    CraigBamptonOptions cb;
-    cb.boundary_nodes = {r.nodes.magnetic_bearing_disk, r.nodes.auxiliary_bearing_disk};
-    cb.n_bending = o.cb_bending;
-    cb.n_torsion = o.cb_torsion;
-    r.handle = add_rotor(b, "rotor", r.rotor, craig_bampton(r.rotor, cb), o.Omega);
-  } else {
-    r.handle = add_rotor(b, "rotor", r.rotor, o.Omega);
-  }
 
-  // The auxiliary bearing: a fixed ring around the auxiliary-bearing disk.
+  // The preset as a rotor-model definition (rotor/model/rotor_model.h).
+  RotorModelDefinition m;
+  m.name = "rotor";
+  m.rotor = def;
+  m.speed = o.Omega;
+  if (o.cb_bending > 0) {
+    m.reduction.craig_bampton = true;
+    m.reduction.boundary_nodes = {r.nodes.magnetic_bearing_disk, r.nodes.auxiliary_bearing_disk};
+    m.reduction.n_bending = o.cb_bending;
+    m.reduction.n_torsion = o.cb_torsion;
+  }
+  // The auxiliary bearing: a ring around the auxiliary-bearing disk, fixed or mounted.
   r.disk_radius = 0.5 * rig.auxiliary_bearing_disk.outer_diameter;
   r.ring_radius = r.disk_radius + o.clearance;
   const bool mounted =
@@ -143,113 +138,75 @@ RigModel add_rig(ModelBuilder& b, const RigData& rig, const RigModelOptions& o) 
             o.ring_d, "N s/m");
     require(o.ring_mount_arm > 0.0 && std::isfinite(o.ring_mount_arm),
             "ring mount arm must be > 0 m", o.ring_mount_arm, "m");
-    const double zr = rig.auxiliary_bearing_disk.z;
-    const double a = o.ring_mount_arm;
-    if (o.ring_support == RingSupport::kMounted) {
-      // (RM1) the ring and its mount as one linear body: implicit in the theta scheme.
-      const double k_theta = 2.0 * o.ring_k * a * a, d_theta = 2.0 * o.ring_d * a * a;
-      auto diagonal = [](double a_x, double a_y, double a_theta) {
-        Eigen::SparseMatrix<double> A(3, 3);
-        A.insert(0, 0) = a_x;
-        A.insert(1, 1) = a_y;
-        A.insert(2, 2) = a_theta;
-        A.makeCompressed();
-        return A;
-      };
-      r.ring_body = b.add_linear_body(
-          "ring", diagonal(o.ring_mass, o.ring_mass, o.ring_inertia),
-          diagonal(o.ring_d, o.ring_d, d_theta), diagonal(o.ring_k, o.ring_k, k_theta),
-          Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3));
-      r.ring_frame = b.add_node_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, zr),
-                                      {0, 1, -1}, {-1, -1, 2});
-    }
-  }
-  if (o.ring && o.ring_support == RingSupport::kMountedSprings) {
-    const double zr = rig.auxiliary_bearing_disk.z;
-    const double a = o.ring_mount_arm;
-    const double L = 1.0;  // unstretched spring length [m]: (a small) linear x / y springs
-    r.ring_body = b.add_planar_body("ring", o.ring_mass, o.ring_inertia, Eigen::Vector3d::Zero());
-    b.set_body_gravity(r.ring_body, false);
-    r.ring_frame = b.add_frame("ring/plane", r.ring_body, Eigen::Vector3d(0.0, 0.0, zr));
-    struct Mount {
-      const char* name;
-      Eigen::Vector3d on_ring, on_ground;
-    };
-    const Mount mounts[] = {
-        {"ring/mount x+", {0.0, a, zr}, {L, a, zr}},
-        {"ring/mount x-", {0.0, -a, zr}, {L, -a, zr}},
-        {"ring/mount y+", {a, 0.0, zr}, {a, L, zr}},
-        {"ring/mount y-", {-a, 0.0, zr}, {-a, L, zr}},
-    };
-    for (const Mount& m : mounts) {
-      const int on_ring = b.add_frame(std::string(m.name) + "/ring", r.ring_body, m.on_ring);
-      const int on_ground = b.add_frame(std::string(m.name) + "/ground", -1, m.on_ground);
-      add_spring_damper(b, m.name, on_ground, on_ring, 0.5 * o.ring_k, 0.5 * o.ring_d, L);
-    }
-  } else if (o.ring && !mounted) {
-    r.ring_frame = b.add_frame("ring", -1, Eigen::Vector3d(0.0, 0.0, rig.auxiliary_bearing_disk.z));
   }
   if (o.ring) {
-    // The rub contact(s): mid-plane, and with edge_planes the two edge planes [T 5.4].
-    struct Plane {
-      std::string name;
-      int disk_frame, ring_frame;
-    };
-    std::vector<Plane> planes{
-        {"rub", node_frame(r.handle, r.nodes.auxiliary_bearing_disk), r.ring_frame}};
+    RubRing ring;
+    ring.name = "ring";
+    ring.contact = "rub";
+    ring.node = r.nodes.auxiliary_bearing_disk;
+    ring.z = z_disk;
+    ring.disk_radius = r.disk_radius;
+    ring.clearance = o.clearance;
+    ring.law = rub_law(o);
+    ring.mount = {o.ring_support, o.ring_mass, o.ring_inertia, o.ring_k, o.ring_d,
+                  o.ring_mount_arm};
     if (o.edge_planes) {
+      // [T 5.4]: the contacts in the disk's edge planes, on FE nodes at z_d -+ w/2.
       const char* side[2] = {"-", "+"};
       for (int k = 0; k < 2; ++k) {
         const double ze = z_disk + (k == 0 ? -0.5 : 0.5) * r.disk_width;
         r.edge_nodes[k] = node_at(r.rotor.z, ze, 1e-9);
-        const std::string ring_name = std::string("ring/edge") + side[k];
-        int ring_frame = -1;
-        if (r.ring_body < 0)
-          ring_frame = b.add_frame(ring_name, -1, Eigen::Vector3d(0.0, 0.0, ze));
-        else if (o.ring_support == RingSupport::kMounted)
-          ring_frame = b.add_node_frame(ring_name, r.ring_body, Eigen::Vector3d(0.0, 0.0, ze),
-                                        {0, 1, -1}, {-1, -1, 2});
-        else
-          ring_frame = b.add_frame(ring_name, r.ring_body, Eigen::Vector3d(0.0, 0.0, ze));
-        planes.push_back({std::string("rub/edge") + side[k],
-                          node_frame(r.handle, r.edge_nodes[k]), ring_frame});
+        ring.planes.push_back({std::string("rub/edge") + side[k], r.edge_nodes[k],
+                               std::string("ring/edge") + side[k], ze});
       }
     }
-    for (const Plane& p : planes) add_rub_contact(b, o, p.name, p.disk_frame, p.ring_frame, r);
-    if (!r.contacts.empty()) r.contact = r.contacts.front();
+    m.rings.push_back(ring);
   }
   // The magnetic-bearing exciter (U3) and a sudden unbalance (U1, U2) at the big disk.
   if (o.load > 0.0)
-    add_synchronous_load(b, r.handle, "exciter", r.nodes.magnetic_bearing_disk, o.load,
-                         o.load_phase, o.load_order, step_at(o.load_on));
+    m.loads.push_back({"exciter", r.nodes.magnetic_bearing_disk, o.load, o.load_phase,
+                       o.load_order, step_at(o.load_on)});
   if (o.unbalance > 0.0)
-    add_unbalance(b, r.handle, "sudden unbalance", r.nodes.big_disk, o.unbalance, 0.0,
-                  step_at(o.unbalance_on));
-  b.set_description("rig rotor (rotor/rig_models.h): shaft " +
+    m.unbalances.push_back(
+        {"sudden unbalance", r.nodes.big_disk, o.unbalance, 0.0, step_at(o.unbalance_on)});
+
+  RotorModel built = add_rotor_model(b, m);
+  r.handle = std::move(built.handle);
+  if (o.ring) {
+    const RingHandle& ring = built.rings.front();
+    r.ring_frame = ring.frame;
+    r.ring_body = ring.body;
+    r.contacts = ring.contacts;
+    r.hunt_crossley = ring.hunt_crossley;
+    if (!r.contacts.empty()) r.contact = r.contacts.front();
+  }
+  b.set_description("rig rotor (rotor/model/rig_models.h): shaft " +
                     std::to_string(rig.shaft_diameter * 1e3) + " mm");
   return r;
 }
 
+RubLaw rub_law(const RigModelOptions& o) {
+  RubLaw law;
+  law.law = o.contact_law;
+  law.friction = o.friction;
+  law.mu = o.mu;
+  law.e = o.e;
+  law.c_c = o.c_c;
+  law.alpha = o.alpha;
+  law.v_eps = o.v_eps;
+  law.slip = o.friction_slip;
+  return law;
+}
+
 void add_rub_contact(ModelBuilder& b, const RigModelOptions& o, const std::string& name,
                      int disk_frame, int ring_frame, RigModel& r) {
-  if (o.contact_law == RubContactLaw::kSetValued) {
-    r.contacts.push_back(add_ring_contact(b, name, disk_frame, ring_frame, r.disk_radius,
-                                          r.ring_radius, o.friction, o.mu, o.e));
-    return;
-  }
-  HuntCrossleyParameters hc;
-  hc.name = name;
-  hc.kind = ContactKind::kCircleInCircle;
-  hc.frame1 = disk_frame;
-  hc.frame2 = ring_frame;
-  hc.radius1 = r.disk_radius;
-  hc.radius2 = r.ring_radius;
-  hc.c_c = o.c_c;
-  hc.alpha = o.alpha;
-  hc.mu = o.mu;
-  hc.v_eps = o.v_eps;
-  hc.slip = o.friction_slip;
-  r.hunt_crossley.push_back(add_hunt_crossley_contact(b, std::move(hc)));
+  RingHandle ring;
+  ring.disk_radius = r.disk_radius;
+  ring.ring_radius = r.ring_radius;
+  add_rub_contact(b, rub_law(o), name, disk_frame, ring_frame, ring);
+  r.contacts.insert(r.contacts.end(), ring.contacts.begin(), ring.contacts.end());
+  r.hunt_crossley.insert(r.hunt_crossley.end(), ring.hunt_crossley.begin(),
+                         ring.hunt_crossley.end());
 }
 
 RigModel rig_model(const RigData& rig, const RigModelOptions& options) {

@@ -1,11 +1,11 @@
-#include "controller/cascade.h"
+#include "elements/cascade.h"
 
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
+#include "base/format.h"
 #include "engine/model_builder.h"
-#include "engine/format.h"
 
 namespace rubsim::control {
 
