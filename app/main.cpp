@@ -281,7 +281,8 @@ int fail(int code, const std::string& message) {
 
 int main(int argc, char** argv) {
   CLI::App app{"rubsim: non-smooth multibody simulation (Moreau time stepping) of rubbing rotors"};
-  app.set_version_flag("--version", std::string("rubsim ") + kVersion + " (commit " + kGitCommit + ")");
+  app.set_version_flag("--version", std::string("rubsim ") + rubsim::kVersion + " (commit " +
+                                        rubsim::kGitCommit + ")");
   app.require_subcommand(1);
   RunArgs run_args;
   add_run_command(app, run_args);
