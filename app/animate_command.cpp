@@ -21,7 +21,7 @@
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/model.h"
-#include "engine/stages.h"
+#include "engine/element.h"
 #include "rotor/beam_element.h"
 
 namespace rubsim {
