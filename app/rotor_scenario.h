@@ -9,11 +9,11 @@
 // <what>"; rotor::build_rotor's checks are placed at the section, disk or bearing they name.
 //
 // The `rub_scenario` section (docs/scenario-format.md, "rub_scenario"): one of the test rigs with
-// its auxiliary-bearing ring, rub contact and excitations (rotor/rub_scenarios.h RubScenarioSpec),
+// its auxiliary-bearing ring, rub contact and excitations (rotor/model/rub_scenarios.h RubScenarioSpec),
 // optionally starting from a preset (`case: rig12_500rpm_uncontrolled`, ...); app/scenario.cpp
 // adds it with rotor::add_rub_scenario in place of a `rotor` section.
 //
-// The rub state of a run is the model's rotor::RubStateObserver (rotor/rub_observer.h), streamed
+// The rub state of a run is the model's rotor::RubStateObserver (rotor/model/rub_observer.h), streamed
 // into the result file; format_run_rub_summary prints its classification.
 #pragma once
 
@@ -22,8 +22,9 @@
 #include "app/scenario.h"
 #include "engine/data.h"
 #include "engine/time_function.h"
-#include "rotor/rub_scenarios.h"
-#include "rotor/controlled_scenarios.h"
+#include "rotor/model/controlled_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
+#include "rotor/linear_rotor.h"
 #include "rotor/rub_state.h"
 #include "rotor/shaft.h"
 
@@ -35,7 +36,7 @@ class MapReader;
 /// left at their defaults (the caller puts the file's `options` in). Throws ScenarioError.
 rotor::RubScenarioSpec read_rub_scenario_section(const MapReader& top);
 /// The optional map `rub_scenario.active_bearing`: the ring on the active auxiliary bearing with
-/// the cascade controller (rotor/controlled_scenarios.h) instead of its mount. Returns false when
+/// the cascade controller (rotor/model/controlled_scenarios.h) instead of its mount. Returns false when
 /// absent. Throws ScenarioError.
 bool read_active_bearing_section(const MapReader& top, rotor::ControlledScenarioOptions& options);
 }  // namespace scenario_yaml
@@ -65,6 +66,20 @@ RotorScenario parse_rotor_scenario(const std::string& text, const std::string& s
 
 /// As parse_rotor_scenario, from the file `path` (messages as read_scenario's).
 RotorScenario read_rotor_scenario(const std::string& path);
+
+/// A rotor as the scenario reader added it to the model (a `rotor` or `rub_scenario` section):
+/// its FE model and its linear-body coordinates, for `rubsim animate` (app/animate_command.h),
+/// which needs the physical DOFs q = T x of every node, reduced model or not.
+struct ScenarioRotor {
+  std::string name;             ///< body name
+  int body = -1;                ///< index of the linear body in the Model
+  rotor::Rotor rotor;           ///< node positions z [m], disks, matrices
+  rotor::LinearRotor linear;    ///< q = T x (full: selection; Craig-Bampton: [E 0; Psi Phi])
+};
+
+/// As parse_scenario, with the rotors the reader added (in file order) in `rotors`.
+Model parse_scenario(const std::string& text, const std::string& source,
+                     std::vector<ScenarioRotor>& rotors);
 
 /// The text of a scenario file (ScenarioError if it cannot be read), as read_scenario reads it.
 std::string read_scenario_text(const std::string& path);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/model.h"
 
 namespace rubsim {

@@ -8,7 +8,7 @@
 #include "app/rotor_scenario.h"
 #include "app/rub_analysis.h"
 #include "engine/h5_series.h"
-#include "rotor/rub_observer.h"
+#include "rotor/model/rub_observer.h"
 #include "rotor/rub_state.h"
 
 using namespace rubsim;
@@ -68,7 +68,7 @@ TEST_CASE("twin comparison: the history read back from observers/rotor_phase is 
           "[app][rub]") {
   const std::string path = std::string(RUBSIM_TEST_OUTPUT_DIR) + "/twin_rotor_phase.h5";
   const rotor::RubHistory h = synthetic(1.0);
-  {  // observers/rotor_phase as the rub-state observer writes it (rotor/rub_observer.h)
+  {  // observers/rotor_phase as the rub-state observer writes it (rotor/model/rub_observer.h)
     H5Writer w(path);
     std::vector<std::string> labels = rotor::rotor_phase_labels();
     labels.insert(labels.begin(), "time");

@@ -1,4 +1,4 @@
-// Gravity on rotor bodies (rotor/rotor_element.h (R3)): Options::gravity acts on the shaft and
+// Gravity on rotor bodies (rotor/model/rotor_element.h (R3)): Options::gravity acts on the shaft and
 // its disks as the consistent load T^T M R g, in the full and in the Craig-Bampton model; along
 // the shaft axis it is refused. Oracle: the static sag of a simply supported uniform shaft under
 // its own weight, w = rho A g, at midspan 5 w L^4 / (384 E I) (Euler-Bernoulli; the element's
@@ -11,7 +11,7 @@
 #include "engine/model_builder.h"
 #include "engine/stages.h"
 #include "rotor/linear_rotor.h"
-#include "rotor/rotor_element.h"
+#include "rotor/model/rotor_element.h"
 #include "rotor/shaft.h"
 
 using namespace rubsim;

@@ -1,6 +1,6 @@
 // The uncontrolled rub scenarios as scenario files (examples/rig*_uncontrolled.yaml, the
 // `rub_scenario` section of app/rotor_scenario.h) and the rub state of a run written to HDF5
-// (rotor/rub_observer.h RubStateObserver, docs/hdf5-layout.md "Rub state"):
+// (rotor/model/rub_observer.h RubStateObserver, docs/hdf5-layout.md "Rub state"):
 //   - each example file builds the model of its C++ preset: the same states, step for step
 //     (method equivalence: two routes to one model);
 //   - strict errors with file:line:col, as the rest of the reader;
@@ -17,14 +17,14 @@
 
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
-#include "contacts/regularised.h"
-#include "controller/cascade.h"
+#include "elements/cascade.h"
+#include "elements/regularised.h"
 #include "engine/data.h"
 #include "engine/h5_series.h"
 #include "engine/simulate.h"
 #include "engine/step.h"
-#include "rotor/rub_observer.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_observer.h"
+#include "rotor/model/rub_scenarios.h"
 #include "tests/support/files.h"
 
 using namespace rubsim;

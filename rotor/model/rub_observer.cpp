@@ -1,4 +1,4 @@
-#include "rotor/rub_observer.h"
+#include "rotor/model/rub_observer.h"
 
 #include <stdexcept>
 

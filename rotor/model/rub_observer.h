@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "engine/observer.h"
-#include "rotor/rub_scenarios.h"
+#include "rotor/model/rub_scenarios.h"
 #include "rotor/rub_state.h"
 
 namespace rubsim::rotor {

@@ -1,4 +1,4 @@
-#include "rotor/rotor_element.h"
+#include "rotor/model/rotor_element.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "engine/data.h"
-#include "engine/format.h"
+#include "base/format.h"
 
 namespace rubsim::rotor {
 namespace {
