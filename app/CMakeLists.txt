@@ -2,7 +2,7 @@
 # analysis of `rubsim modal`), the parameter studies (sweep files, rub analysis of result files,
 # run-up / run-down; `rubsim sweep`, `rubsim runup`) and the `rubsim` command-line program.
 add_library(rubsim_app_lib scenario.cpp rotor_scenario.cpp modal_command.cpp rub_analysis.cpp
-            sweep.cpp)
+            sweep.cpp measurement.cpp)
 target_link_libraries(rubsim_app_lib PUBLIC rubsim_engine rubsim_rotor rubsim_rotor_element
                       PRIVATE yaml-cpp rubsim_hdf5 rubsim_flags)
 
@@ -11,7 +11,7 @@ target_link_libraries(rubsim_app_lib PUBLIC rubsim_engine rubsim_rotor rubsim_ro
 find_package(MPI COMPONENTS C QUIET)
 find_package(Threads REQUIRED)
 
-add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp)
+add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp measured_command.cpp)
 target_link_libraries(rubsim PRIVATE rubsim_app_lib CLI11::CLI11 Threads::Threads rubsim_flags)
 # `rubsim plot` / `rubsim compare` run the scripts of the source tree (app/script_commands.h).
 target_compile_definitions(rubsim PRIVATE RUBSIM_VERSION="${PROJECT_VERSION}"

@@ -7,6 +7,7 @@
 //   rubsim sweep SWEEP [-o DIR] [-j N] [--retry-failed] [--quiet]      (app/sweep_command.h)
 //   rubsim runup RESULT [RUNDOWN] --rub SPEC [--bin-width W] [-o CSV]  (app/sweep_command.h)
 //   rubsim plot RESULT --what WHAT -o PNG ... / rubsim compare A B ...  (app/script_commands.h)
+//   rubsim measured MAP [-o OUT.h5] [--rubstate --clearance C ...]     (app/measured_command.h)
 //   rubsim --version
 //
 // Exit codes: 0 success; 1 bad input (command line, scenario file, model); 2 the run failed
@@ -27,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "app/measured_command.h"
 #include "app/modal_command.h"
 #include "app/rub_analysis.h"
 #include "app/rotor_scenario.h"
@@ -298,6 +300,8 @@ int main(int argc, char** argv) {
   rubsim::add_runup_command(app, runup_args);
   rubsim::ScriptArgs script_args;
   rubsim::add_script_commands(app, script_args);
+  rubsim::MeasuredArgs measured_args;
+  rubsim::add_measured_command(app, measured_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -315,6 +319,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("check")) return check_command(check_args);
     if (app.got_subcommand("sweep")) return rubsim::sweep_command(sweep_args);
     if (app.got_subcommand("runup")) return rubsim::runup_command(runup_args);
+    if (app.got_subcommand("measured")) return rubsim::measured_command(measured_args);
     if (rubsim::script_command_given(script_args)) return rubsim::script_command(script_args);
   } catch (const rubsim::ScenarioError& e) {
     return fail(kExitBadInput, e.what());

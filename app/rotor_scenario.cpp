@@ -134,8 +134,11 @@ TimeFunction read_speed(const MapReader& rotor_map) {
   }
   const MapReader unit_map = rotor_map.sub("speed");
   const std::string unit = unit_map.has("unit") ? unit_map.choice("unit", {"rad/s", "rpm"}) : "rad/s";
-  TimeFunction f = read_time_function(rotor_map, "speed", {"unit"});
-  const double scale = unit == "rpm" ? kRpm : 1.0;
+  if (unit_map.has("file") && unit_map.has("unit"))
+    unit_map.fail("unit", "", "a table read from a file takes its unit from the column "
+                              "(`column: {column: NAME, unit: rpm}`, docs/measurement-format.md)");
+  TimeFunction f = read_time_function(rotor_map, "speed", {"unit"}, Dimension::kSpeed);
+  const double scale = unit == "rpm" && !unit_map.has("file") ? kRpm : 1.0;
   f.a *= scale;
   for (double& x : f.table_f) x *= scale;
   return f;

@@ -546,8 +546,63 @@ std::string default_output_path(const std::string& scenario_path) {
 
 namespace scenario_yaml {
 
+namespace {
+
+/// The keys of a `table` read from a file: a column map's (docs/measurement-format.md) with one
+/// `column`.
+Strings table_file_keys() {
+  return {"kind", "file", "column", "format", "delimiter", "decimal", "comment", "time", "rate",
+          "start", "time_offset", "nan"};
+}
+
+/// (F6) from a measured record: `file` is a column map (.yaml, .yml; `column` names one of its
+/// quantities) or the data file itself (CSV or HDF5; `column` is a column of the map's format).
+/// Paths are relative to the scenario file's folder. The record's rows, in SI units, are the
+/// table's points.
+void read_table_file(const MapReader& m, Dimension dimension, TimeFunction& f) {
+  const std::string base = std::filesystem::path(m.source().name()).parent_path().string();
+  const std::string file = m.text("file");
+  const bool is_map = file.size() > 5 && (file.rfind(".yaml") == file.size() - 5 ||
+                                          file.rfind(".yml") == file.size() - 4);
+  ColumnMap map;
+  try {
+    if (is_map) {
+      for (const std::string& key : table_file_keys())
+        if (key != "kind" && key != "file" && key != "column" && m.has(key))
+          m.fail(key, "", "belongs in the column map '" + file + "' (`file` names a map)");
+      const std::string quantity = m.text("column");
+      std::string path = file;
+      if (!std::filesystem::path(file).is_absolute() && !base.empty())
+        path = (std::filesystem::path(base) / file).lexically_normal().string();
+      map = read_column_map(path);
+      const ColumnSpec* c = map.find(quantity);
+      if (c == nullptr) {
+        std::string names;
+        for (const ColumnSpec& q : map.columns) names += (names.empty() ? "" : ", ") + q.quantity;
+        m.fail("column", "", "the column map '" + file + "' has no quantity '" + quantity +
+                                 "'; quantities: " + names);
+      }
+      if (dimension != Dimension::kAny && c->dimension != dimension)
+        m.fail("column", "", "quantity '" + quantity + "' of '" + file + "' is not " +
+                                 "in units of " + si_unit(dimension) + " (its unit: " +
+                                 (c->unit.empty() ? si_unit(c->dimension) : c->unit) + ")");
+      const ColumnSpec keep = *c;
+      map.columns = {keep};
+    } else {
+      map = read_column_map(m, base, false, dimension, "value");
+    }
+    const MeasuredRecord rec = read_measured(map);
+    f.table_t = rec.t;
+    f.table_f = rec.columns.front().v;
+  } catch (const MeasurementError& e) {
+    m.fail("file", "", e.what());
+  }
+}
+
+}  // namespace
+
 TimeFunction read_time_function(const MapReader& owner, const std::string& key,
-                                const Strings& extra_keys) {
+                                const Strings& extra_keys, Dimension dimension) {
   const MapReader m = owner.sub(key);
   TimeFunction f;
   const std::string kind =
@@ -557,6 +612,7 @@ TimeFunction read_time_function(const MapReader& owner, const std::string& key,
                        : kind == "ramp"   ? Strings{"kind", "a", "t0", "T"}
                        : kind == "sine"   ? Strings{"kind", "a", "t0", "frequency", "phase"}
                        : kind == "pulse"  ? Strings{"kind", "a", "t0", "T"}
+                       : m.has("file")    ? table_file_keys()
                                           : Strings{"kind", "t", "f"};
   Strings allowed = keys;
   allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
@@ -574,7 +630,10 @@ TimeFunction read_time_function(const MapReader& owner, const std::string& key,
     f.frequency = m.number("frequency", "Hz");
     f.phase = m.number("phase", "rad", 0.0);
   }
-  if (kind == "table") {
+  if (kind == "table" && m.has("file")) {
+    f.kind = TimeFunctionKind::kTable;
+    read_table_file(m, dimension, f);
+  } else if (kind == "table") {
     f.kind = TimeFunctionKind::kTable;
     f.table_t = m.numbers("t", "s", {});
     f.table_f = m.numbers("f", "-", {});

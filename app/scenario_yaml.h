@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/measurement.h"
 #include "app/scenario.h"
 #include "engine/format.h"
 #include "engine/time_function.h"
@@ -274,8 +275,11 @@ class MapReader {
 /// A time function given as the map under `key` of `owner` (the `shape` of a load, the `speed`
 /// of a rotor), with the keys of docs/scenario-format.md ("loads"); validated. `extra_keys` are
 /// allowed besides (read by the caller).
+/// A `table` may be read from a file (docs/measurement-format.md): its values are converted to
+/// the SI unit of `dimension` (kAny: whatever the column's unit measures).
 TimeFunction read_time_function(const MapReader& owner, const std::string& key,
-                                const Strings& extra_keys = {});
+                                const Strings& extra_keys = {},
+                                Dimension dimension = Dimension::kAny);
 
 }  // namespace rubsim::scenario_yaml
 

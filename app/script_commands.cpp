@@ -28,12 +28,17 @@ bool is_file(const std::string& path) {
   return !path.empty() && ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/// Folder of the running executable (/proc/self/exe), empty if it cannot be read.
-std::string executable_dir() {
+/// The running executable (/proc/self/exe), empty if it cannot be read.
+std::string executable_path() {
   std::vector<char> buf(4096);
   const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size() - 1);
   if (n <= 0) return "";
-  std::string path(buf.data(), static_cast<std::size_t>(n));
+  return std::string(buf.data(), static_cast<std::size_t>(n));
+}
+
+/// Folder of the running executable, empty if it cannot be read.
+std::string executable_dir() {
+  const std::string path = executable_path();
   const std::size_t slash = path.rfind('/');
   return slash == std::string::npos ? "" : path.substr(0, slash);
 }
@@ -100,6 +105,8 @@ int script_command(const ScriptArgs& args) {
   std::vector<char*> argv;
   for (std::string& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // The scripts read measured records through this rubsim (`rubsim measured`, scripts/measured.py).
+  if (const std::string exe = executable_path(); !exe.empty()) ::setenv("RUBSIM_EXE", exe.c_str(), 1);
   std::cout.flush();
   ::execv(python.c_str(), argv.data());
   return fail(2, "rubsim " + sub->get_name() + ": cannot run " + python + " " + script + ": " +

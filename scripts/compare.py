@@ -40,6 +40,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot import (PlotError, Series, clearance_of, controller_on, find_contact,  # noqa: E402
                   open_h5, orbit_of, rub_states)
+import measured  # noqa: E402
+import plot  # noqa: E402
+import signals  # noqa: E402
 import numpy as np  # noqa: E402  (plot.py has checked that the modules are there)
 
 METRICS = (("peak force", "peak_force_N", "N"),
@@ -206,8 +209,16 @@ def main(argv=None):
     p.add_argument("--markdown", metavar="FILE",
                    help="also write the window after the split (the whole run without one) as a "
                         "Markdown table to FILE ('-': stdout)")
+    p.add_argument("--t-range", type=plot.parse_range,
+                   help="measured: the window A,B [s] of the scores (default: both records)")
+    p.add_argument("--revolutions", action="store_true",
+                   help="measured: print the rub state of every revolution side by side")
+    plot.add_measured_options(p)
     a = p.parse_args(argv)
-    a.node_frame, a.ring, a.t_range = None, None, None
+    a.node_frame, a.ring = None, None
+    if a.map:
+        return measured_main(a)
+    a.t_range = None
     try:
         runs = [read_run(path, a) for path in ([a.a] + ([a.b] if a.b else []))]
     except PlotError as e:
@@ -307,6 +318,167 @@ def print_table(result, sums):
                         for i, c in enumerate(r)).rstrip())
         if k == 0:
             print("  ".join("-" * wd for wd in widths))
+
+
+# ---------------------------------------------------------------------------------------------
+# A simulation against a measured record (--map): alignment, scores, rub state side by side
+# (docs/measurement-format.md "rubsim compare with a measured record").
+
+QUANTITY_UNITS = {"x": ("m", "mm", 1e3), "y": ("m", "mm", 1e3), "force": ("N", "N", 1.0)}
+
+
+def rub_side_by_side(sim_path, export):
+    """Per revolution of the simulation (observers/rub_state), the measured revolution whose
+    start is nearest (within half a revolution), both states, and whether the simulation's
+    state switches at it (differs from the revolution before or after)."""
+    with open_h5(sim_path) as f:
+        if "observers/rub_state" not in f:
+            return None
+        st, names = rub_states(f)
+        sim = [(float(t0), float(t1), names[int(c)])
+               for t0, t1, c in zip(st.t, st.col("t_end"), st.col("state"))]
+    with open_h5(export) as f:
+        if "observers/rub_state" not in f:
+            return None
+        mt, mnames = rub_states(f)
+        meas = [(float(t0), names_c) for t0, names_c in
+                zip(mt.t, [mnames[int(c)] for c in mt.col("state")])]
+    rows = []
+    for j, (t0, t1, state) in enumerate(sim):
+        best = min(meas, key=lambda r: abs(r[0] - t0)) if meas else None
+        m_state = best[1] if best and abs(best[0] - t0) <= 0.5 * (t1 - t0) else None
+        switch = ((j > 0 and sim[j - 1][2] != state) or
+                  (j + 1 < len(sim) and sim[j + 1][2] != state))
+        rows.append({"t_begin_s": t0, "t_end_s": t1, "simulation": state, "measured": m_state,
+                     "switch": bool(switch)})
+    compared = [r for r in rows if r["measured"] is not None and not r["switch"]]
+    return {"revolutions": rows, "compared": len(compared),
+            "agree": sum(1 for r in compared if r["simulation"] == r["measured"]),
+            "switch_revolutions": sum(1 for r in rows if r["switch"])}
+
+
+def measured_main(a):
+    """compare.py SIM.h5 MEASURED --map MAP: scores of the measured record against the run."""
+    if not a.b:
+        print("compare.py: error: --map needs a measured record after the result file",
+              file=sys.stderr)
+        return 1
+    try:
+        with open_h5(a.a) as f:
+            sim = plot.signals_of(f, a)
+            contact = find_contact(f, a.contact) if "links" in f else None
+            clearance = clearance_of(f, contact, a.clearance)
+            has_rub = "observers/rub_state" in f
+        first = measured.import_record(a.map, a.b, rubsim=a.rubsim)
+        shift, why = (measured.alignment(sim, measured.Record(first), a.align) if a.align
+                      else (0.0, "none (the map's time_offset only)"))
+        rub = None
+        rec0 = measured.Record(first)
+        if has_rub and clearance is not None and rec0.get("x") is not None and \
+                rec0.spin_angle() is not None:
+            rub = {"clearance": clearance, "contact_force": a.contact_force}
+        export = measured.import_record(a.map, a.b, rubstate=rub, rubsim=a.rubsim, shift=shift)
+        rec = measured.Record(export)
+        lo = max(sim.t[0], rec.t[0])
+        hi = min(sim.t[-1], rec.t[-1])
+        if a.t_range:
+            lo, hi = max(lo, a.t_range[0]), min(hi, a.t_range[1])
+        if not hi > lo:
+            raise PlotError("the simulation (%g .. %g s) and the measured record (%g .. %g s, "
+                            "after the shift) do not overlap%s" % (sim.t[0], sim.t[-1], rec.t[0],
+                                                                   rec.t[-1], " in --t-range"
+                                                                   if a.t_range else ""))
+        m = (sim.t >= lo) & (sim.t <= hi)
+        mr = (rec.t >= lo) & (rec.t <= hi)
+        scores = {}
+        for q in ("x", "y", "force"):
+            va, vb = {"x": sim.x, "y": sim.y, "force": sim.force}[q], rec.get(q)
+            if va is None or vb is None:
+                continue
+            sc = signals.scores(va[m], signals.resample(rec.t, vb, sim.t[m]))  # (SA1), (SA5)
+            sc["unit"] = QUANTITY_UNITS[q][0]
+            sc["dominant_frequency_sim_Hz"] = signals.dominant_frequency(sim.t[m], va[m])
+            sc["dominant_frequency_measured_Hz"] = signals.dominant_frequency(rec.t[mr], vb[mr])
+            scores[q] = sc
+        orbit = None
+        if sim.x is not None and rec.get("x") is not None and rec.get("y") is not None:
+            g = rec.spin_angle()
+            spin_m = (None if g is None else
+                      float((g[mr][-1] - g[mr][0]) / (rec.t[mr][-1] - rec.t[mr][0]) / (2 * math.pi)))
+            orbit = {"spin_sim_Hz": sim.spin_hz(m), "spin_measured_Hz": spin_m,
+                     "whirl_ratio_sim": signals.whirl_ratio(sim.t[m], sim.x[m], sim.y[m],
+                                                            sim.spin_hz(m)),
+                     "whirl_ratio_measured": signals.whirl_ratio(rec.t[mr], rec.get("x")[mr],
+                                                                 rec.get("y")[mr], spin_m)}
+        rubs = rub_side_by_side(a.a, export) if rub else None
+        if rubs:
+            rubs["revolutions"] = [r for r in rubs["revolutions"]
+                                   if r["t_begin_s"] >= lo and r["t_end_s"] <= hi]
+            compared = [r for r in rubs["revolutions"] if r["measured"] and not r["switch"]]
+            rubs["compared"] = len(compared)
+            rubs["agree"] = sum(1 for r in compared if r["simulation"] == r["measured"])
+            rubs["switch_revolutions"] = sum(1 for r in rubs["revolutions"] if r["switch"])
+    except (PlotError, measured.MeasuredError, signals.SignalError) as e:
+        print("compare.py: error: %s" % e, file=sys.stderr)
+        return 1
+    result = {"simulation": a.a, "measured": rec.source, "map": a.map, "export": export,
+              "shift_s": shift, "shift_from": why, "window_s": [float(lo), float(hi)],
+              "rows_sim": int(m.sum()), "rows_measured": int(mr.sum()), "scores": scores,
+              "orbit": orbit, "rub_state": rubs}
+    if a.json:
+        out = json.dumps(result, indent=2)
+        if a.json == "-":
+            print(out)
+            return 0
+        with open(a.json, "w") as fh:
+            fh.write(out + "\n")
+    print_measured(result, a.revolutions)
+    return 0
+
+
+def print_measured(r, revolutions):
+    print("simulation: %s\nmeasured:   %s (map %s)" % (r["simulation"], r["measured"], r["map"]))
+    print("alignment:  shift %+.6g s added to the measured times, %s" % (r["shift_s"],
+                                                                         r["shift_from"]))
+    print("window:     %.6g .. %.6g s (%d simulation rows, %d measured rows)"
+          % (r["window_s"][0], r["window_s"][1], r["rows_sim"], r["rows_measured"]))
+    head = ("quantity", "rms error", "nrms", "peak sim", "peak meas.", "peak diff.", "mean sim",
+            "mean meas.", "mean diff.", "corr.", "f_dom sim", "f_dom meas.")
+    rows = [head]
+    for q, sc in r["scores"].items():
+        _, unit, k = QUANTITY_UNITS[q]
+
+        def v(x, unit_=unit, k_=k):
+            return "n/a" if x is None else "%.4g %s" % (k_ * x, unit_)
+        rows.append((q, v(sc["rms_error"]), "n/a" if sc["nrms_error"] is None else
+                     "%.3g" % sc["nrms_error"], v(sc["peak_sim"]), v(sc["peak_measured"]),
+                     v(sc["peak_difference"]), v(sc["mean_sim"]), v(sc["mean_measured"]),
+                     v(sc["mean_difference"]),
+                     "n/a" if sc["correlation"] is None else "%.4f" % sc["correlation"],
+                     "%.4g Hz" % sc["dominant_frequency_sim_Hz"],
+                     "%.4g Hz" % sc["dominant_frequency_measured_Hz"]))
+    widths = [max(len(x[i]) for x in rows) for i in range(len(head))]
+    for n, row in enumerate(rows):
+        print("  ".join(c.ljust(widths[i]) if i == 0 else c.rjust(widths[i])
+                        for i, c in enumerate(row)))
+        if n == 0:
+            print("  ".join("-" * w for w in widths))
+    o = r["orbit"]
+    if o:
+        def w(x):
+            return "n/a" if x is None else "%.3g" % x
+        print("orbit:      whirl ratio (full spectrum / spin) sim %s, measured %s; spin sim %s Hz, "
+              "measured %s Hz" % (w(o["whirl_ratio_sim"]), w(o["whirl_ratio_measured"]),
+                                  w(o["spin_sim_Hz"]), w(o["spin_measured_Hz"])))
+    rs = r["rub_state"]
+    if rs:
+        print("rub state:  %d of %d revolutions agree (the %d switch revolutions of the simulation "
+              "left out)" % (rs["agree"], rs["compared"], rs["switch_revolutions"]))
+        if revolutions:
+            for x in rs["revolutions"]:
+                print("  %.4f .. %.4f s  sim %-29s measured %-29s%s"
+                      % (x["t_begin_s"], x["t_end_s"], x["simulation"], x["measured"] or "-",
+                         "  (switch)" if x["switch"] else ""))
 
 
 if __name__ == "__main__":

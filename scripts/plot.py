@@ -82,10 +82,13 @@ from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_campbell  # noqa: E402
+import measured  # noqa: E402
+import signals  # noqa: E402
 
 WHATS = ("orbit", "force", "deflection", "phase", "ring", "rubstate", "campbell", "energy",
          "solver")
 WHATS = WHATS + ("tracking",)
+WHATS = WHATS + ("spectrum", "fullspectrum", "orders", "waterfall")
 NODE_DOFS = 5          # q per FE node: u_x, u_y, beta_x, beta_y, phi (rotor/shaft.h)
 NODE_TOL = 1e-9        # [m] the ring point of the right node is fixed to round-off (~1e-16 m)
 STATE_COLOURS = ("#bdbdbd", "#fdae61", "#1a9641", "#d7191c", "#7b3294")  # codes 0..4
@@ -917,6 +920,269 @@ def draw_tracking(fig, rows, labels, a):
             ax.legend(loc="upper left", fontsize=6, ncol=ncol)
 
 
+# ---------------------------------------------------------------------------------------------
+# Measured records (read by `rubsim measured`, scripts/measured.py) and signal analysis
+# (scripts/signals.py, SA1-SA10): spectrum, full spectrum, orders, waterfall, for result files
+# and measured records alike.
+
+SIGNAL_WHATS = ("spectrum", "fullspectrum", "orders", "waterfall")
+
+
+class Signals:
+    """The signals of one file on its rows: t [s], x, y [m] (orbit), force [N], gamma [rad]
+    (spin angle; None when unknown), and a text saying where they came from."""
+
+    def __init__(self, t, x=None, y=None, force=None, gamma=None, source=""):
+        self.t, self.x, self.y, self.force, self.gamma, self.source = t, x, y, force, gamma, source
+
+    def get(self, name, path):
+        v = {"x": self.x, "y": self.y, "force": self.force}.get(name)
+        if v is None:
+            raise PlotError("%s: no signal '%s' (%s)" % (path, name, self.source))
+        return v
+
+    def spin_hz(self, mask=None):
+        """Mean spin frequency [Hz] over the rows (or None)."""
+        if self.gamma is None:
+            return None
+        m = np.ones(len(self.t), dtype=bool) if mask is None else mask
+        t, g = self.t[m], self.gamma[m]
+        return float((g[-1] - g[0]) / (t[-1] - t[0]) / (2 * math.pi)) if len(t) > 1 else None
+
+
+def signals_of(f, a):
+    """Signals of a result file (orbit as --what orbit draws it, la_N of the contact, gamma of
+    observers/rotor_phase) or of a `rubsim measured` export (measured/data)."""
+    if "measured/data" in f:
+        rec = measured.Record(f.filename)
+        return Signals(rec.t, rec.get("x"), rec.get("y"), rec.get("force"), rec.spin_angle(),
+                       "measured record %s" % os.path.basename(str(rec.source)))
+    contact = find_contact(f, a.contact) if "links" in f else None
+    o = orbit_of(f, contact, a)
+    xy, frame = o.pick(a.relative)
+    t = o.t
+    force = gamma = None
+    if contact:
+        s = Series(f, contact)
+        force = np.interp(t, s.t, s.col("la_N"))
+    if "observers/rotor_phase" in f:
+        ph = Series(f, "observers/rotor_phase")
+        gamma = np.interp(t, ph.t, ph.col("gamma"))
+    return Signals(t, xy[:, 0], xy[:, 1], force, gamma, "%s, %s" % (o.source, frame))
+
+
+def _signal_unit(name):
+    return ("um", 1e6) if name in ("x", "y") else ("N", 1.0)
+
+
+def _order_lines(ax, spin_hz, fmax, k, backward=False):
+    if not spin_hz or k:
+        return
+    for n in range(1, 6):
+        for sign in ((1, -1) if backward else (1,)):
+            if n * spin_hz <= fmax:
+                ax.axvline(sign * n * spin_hz, color="0.6", ls=":", lw=0.7)
+                ax.text(sign * n * spin_hz, 1.0, "%s%dx" % ("-" if sign < 0 else "", n),
+                        transform=mtransforms.blended_transform_factory(ax.transData,
+                                                                        ax.transAxes),
+                        fontsize=6, ha="center", va="bottom", color="0.4")
+
+
+def draw_spectrum(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    m = t_mask(sig.t, a)
+    name = a.signal or "x"
+    unit, scale = _signal_unit(name)
+    fr, amp = signals.spectrum(sig.t[m], sig.get(name, f.filename)[m])  # (SA6)
+    fmax = a.fmax or fr[-1]
+    keep = fr <= fmax
+    ax.plot(fr[keep], scale * amp[keep], "-", color=COLOURS[k], lw=0.8, label=label)
+    _order_lines(ax, sig.spin_hz(m), fmax, k)
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("amplitude of %s [%s]" % (name, unit))
+    title(ax, "Spectrum of %s" % name, "Hann window, %s" % sig.source)
+
+
+def draw_fullspectrum(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    m = t_mask(sig.t, a)
+    fr, amp = signals.full_spectrum(sig.t[m], sig.get("x", f.filename)[m],
+                                    sig.get("y", f.filename)[m])  # (SA7)
+    fmax = a.fmax or fr[-1]
+    keep = np.abs(fr) <= fmax
+    ax.plot(fr[keep], 1e6 * amp[keep], "-", color=COLOURS[k], lw=0.8, label=label)
+    ax.axvline(0.0, color="k", lw=0.5)
+    _order_lines(ax, sig.spin_hz(m), fmax, k, backward=True)
+    ax.set_xlabel("whirl frequency [Hz] (< 0 backward, > 0 forward)")
+    ax.set_ylabel("orbit amplitude [um]")
+    title(ax, "Full spectrum of the orbit", sig.source)
+
+
+def draw_orders(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    if sig.gamma is None:
+        raise PlotError("%s: orders need the spin angle (observers/rotor_phase, or a speed or "
+                        "angle column of the measured record)" % f.filename)
+    m = t_mask(sig.t, a)
+    t, g = sig.t[m], sig.gamma[m]
+    z = sig.get("x", f.filename)[m] + 1j * sig.get("y", f.filename)[m]
+    for i, n in enumerate(a.orders):
+        comps = signals.orders(g, z, n)  # (SA8)
+        if not comps:
+            raise PlotError("%s: no complete revolution in the rows" % f.filename)
+        idx = np.array([c[0] for c in comps])
+        if a.versus == "speed":
+            nxt = np.append(idx[1:], len(t) - 1)
+            xs = 60.0 * (g[nxt] - g[idx]) / (2 * math.pi) / (t[nxt] - t[idx])
+            ax.set_xlabel("spin speed [rpm]")
+        else:
+            xs = t[idx]
+            ax.set_xlabel("time t [s] (start of the revolution)")
+        col = "C%d" % ((i + 3 * k) % 10)
+        lab = (label + ": " if label else "")
+        ax.plot(xs, 1e6 * np.abs([c[1] for c in comps]), "-", color=col, lw=0.9,
+                label=lab + "%dx forward" % n)
+        ax.plot(xs, 1e6 * np.abs([c[2] for c in comps]), "--", color=col, lw=0.9,
+                label=lab + "%dx backward" % n)
+    ax.set_ylabel("order amplitude per revolution [um]")
+    title(ax, "Orders of the orbit", "forward and backward whirl at n x the spin, %s" % sig.source)
+
+
+def draw_waterfall(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    if sig.gamma is None:
+        raise PlotError("%s: a waterfall needs the spin (observers/rotor_phase, or a speed or "
+                        "angle column of the measured record)" % f.filename)
+    m = t_mask(sig.t, a)
+    t = sig.t[m]
+    omega = np.gradient(sig.gamma[m], t)
+    name = a.signal or "orbit"
+    window = a.window or max((t[-1] - t[0]) / 20.0, 1e-9)
+    if name == "orbit":
+        rows = signals.waterfall(t, sig.get("x", f.filename)[m], omega, window,
+                                 y=sig.get("y", f.filename)[m])  # (SA10)
+        unit, scale = "um", 1e6
+    else:
+        unit, scale = _signal_unit(name)
+        rows = signals.waterfall(t, sig.get(name, f.filename)[m], omega, window)
+    if not rows:
+        raise PlotError("%s: --window %g s is longer than the rows" % (f.filename, window))
+    rpm = np.array([r[0] for r in rows]) * 30.0 / math.pi
+    top = max(float(np.max(r[2])) for r in rows) or 1.0
+    step = (rpm.max() - rpm.min()) / max(len(rows) - 1, 1) or 1.0
+    fmax = a.fmax or float(rows[0][1][-1])
+    for (w, fr, amp), base in zip(rows, rpm):
+        keep = np.abs(fr) <= fmax
+        ax.plot(fr[keep], base + 2.5 * step * amp[keep] / top, "-", color=COLOURS[k], lw=0.6)
+    if k == 0:
+        lo, hi = rpm.min(), rpm.max() + 2.5 * step
+        for n in range(1, 4):
+            for sign in ((1, -1) if name == "orbit" else (1,)):
+                ax.plot([sign * n * lo / 60.0, sign * n * hi / 60.0], [lo, hi], ":", color="0.5",
+                        lw=0.7)
+    ax.plot([], [], "-", color=COLOURS[k], label=label)
+    ax.set_xlabel("frequency [Hz]" + (" (< 0 backward whirl)" if name == "orbit" else ""))
+    ax.set_ylabel("spin speed [rpm] (spectra drawn at their speed, peak %.3g %s)"
+                  % (scale * top, unit))
+    title(ax, "Waterfall of %s" % ("the full spectrum" if name == "orbit" else name),
+          "windows of %.3g s, order lines 1x-3x, %s" % (window, sig.source))
+
+
+def draw_measured_orbit(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    m = t_mask(sig.t, a)
+    ax.plot(_mm(sig.get("x", f.filename)[m]), _mm(sig.get("y", f.filename)[m]), "-",
+            color=COLOURS[k], lw=0.6, label=label)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    if k == 0:
+        title(ax, "Rotor orbit", sig.source)
+
+
+def draw_measured_force(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    m = t_mask(sig.t, a)
+    ax.plot(sig.t[m], sig.get("force", f.filename)[m], "-", color=COLOURS[k], lw=0.7, label=label)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("contact force [N]")
+    if k == 0:
+        title(ax, "Contact force", sig.source)
+
+
+def draw_measured_deflection(ax, f, a, label, k):
+    sig = signals_of(f, a)
+    m = t_mask(sig.t, a)
+    r = np.hypot(sig.get("x", f.filename), sig.get("y", f.filename))
+    ax.plot(sig.t[m], _mm(r[m]), "-", color=COLOURS[k], lw=0.8, label=label)
+    ax.set_xlabel("time t [s]")
+    ax.set_ylabel("rotor deflection [mm]")
+    if k == 0:
+        title(ax, "Rotor deflection", sig.source)
+
+
+DRAW_MEASURED = {"orbit": draw_measured_orbit, "force": draw_measured_force,
+                 "deflection": draw_measured_deflection}
+
+
+def drawer(f, what):
+    """The drawing function of `what` for this file (result file or measured export)."""
+    if what in SIGNAL_WHATS:
+        return DRAW_SIGNALS[what]
+    if "measured/data" in f and what in DRAW_MEASURED:
+        return DRAW_MEASURED[what]
+    return DRAW[what]
+
+
+def is_result_file(path):
+    """Whether path is an HDF5 file that rubsim wrote (a run, a modal file or an export)."""
+    try:
+        with h5py.File(path, "r", swmr=True) as f:
+            return any(g in f for g in ("links", "objects", "observers", "measured", "modal"))
+    except Exception:  # noqa: BLE001 - not HDF5 (a CSV record) or a MATLAB file
+        return False
+
+
+def import_measured_files(files, a):
+    """With --map, every file that is not a rubsim file is a measured record: replaced by its
+    `rubsim measured` export, aligned by --align against the first file (a result file), and
+    classified (--rubstate in --what) with the first file's clearance."""
+    if not a.map:
+        return files
+    out = []
+    for k, path in enumerate(files):
+        if is_result_file(path):
+            out.append(path)
+            continue
+        if not os.path.exists(path):
+            raise PlotError("%s: no such file" % path)
+        try:
+            shift = 0.0
+            rub = None
+            if k > 0 and (a.align or "rubstate" in a.what):
+                with open_h5(files[0]) as f0:
+                    ref = signals_of(f0, a)
+                    contact = find_contact(f0, a.contact) if "links" in f0 else None
+                    clearance = clearance_of(f0, contact, a.clearance)
+                if a.align:
+                    first = measured.import_record(a.map, path, rubsim=a.rubsim)
+                    shift, _ = measured.alignment(ref, measured.Record(first), a.align)
+                if "rubstate" in a.what:
+                    if clearance is None:
+                        raise PlotError("rubstate of %s needs the clearance: give --clearance"
+                                        % path)
+                    rub = {"clearance": clearance, "contact_force": a.contact_force}
+            out.append(measured.import_record(a.map, path, rubstate=rub, rubsim=a.rubsim,
+                                              shift=shift))
+        except (measured.MeasuredError, signals.SignalError) as e:
+            raise PlotError(str(e))
+    return out
+
+
+DRAW_SIGNALS = {"spectrum": draw_spectrum, "fullspectrum": draw_fullspectrum,
+                "orders": draw_orders, "waterfall": draw_waterfall}
+
+
 DRAW = {"orbit": draw_orbit, "force": draw_force, "deflection": draw_deflection,
         "phase": draw_phase, "ring": draw_ring, "rubstate": draw_rubstate,
         "energy": draw_energy, "solver": draw_solver}
@@ -955,6 +1221,29 @@ def parse_range(text_):
     return lo, hi
 
 
+def add_measured_options(p):
+    """The options of measured records and signal analysis (plot.py and compare.py)."""
+    p.add_argument("--map", help="column map of the measured record(s) (YAML, "
+                                 "docs/measurement-format.md): files that are not rubsim files "
+                                 "are read through it by `rubsim measured`")
+    p.add_argument("--align", help="measured record's time alignment to the first file: "
+                                   "SHIFT [s], xcorr:SIGNAL[:MAX_SHIFT] (cross-correlation), "
+                                   "event:SIGNAL:THRESHOLD (first exceedance, e.g. the first "
+                                   "impact event:force:50); SIGNAL x, y or force")
+    p.add_argument("--contact-force", type=float, default=0.0,
+                   help="measured rub state: contact where the force exceeds this [N]")
+    p.add_argument("--rubsim", help="the rubsim executable that reads measured records "
+                                    "(default: $RUBSIM_EXE, the PATH, the build trees)")
+    if not any(o.dest == "signal" for o in p._actions):
+        p.add_argument("--signal", help="spectrum / waterfall: x, y, force (waterfall: also orbit, "
+                                        "the default; spectrum: x)")
+    p.add_argument("--orders", type=lambda s_: [int(v) for v in s_.split(",")], default=[1, 2, 3],
+                   help="orders: the orders n to draw (default 1,2,3)")
+    p.add_argument("--fmax", type=float, help="spectra: highest frequency drawn [Hz]")
+    if not any(o.dest == "window" for o in p._actions):
+        p.add_argument("--window", type=float, help="waterfall: window length [s]")
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("h5", help="rubsim result file (HDF5); for campbell the output of rubsim modal")
@@ -986,8 +1275,10 @@ def main(argv=None):
                                        "disturbance, in the order of the first)")
     p.add_argument("--window", type=float,
                    help="tracking: statistics over the last WINDOW seconds [s] (default: the "
-                        "run's own, else 0.2)")
+                        "run's own, else 0.2); waterfall: the window of each spectrum [s] "
+                        "(default: a 20th of the rows)")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
+    add_measured_options(p)
     a = p.parse_args(argv)
     try:
         w, h = (int(v) for v in a.size.split(","))
@@ -1004,6 +1295,7 @@ def main(argv=None):
     else:
         labels = [os.path.basename(x) for x in files] if a.overlay else [None]
     try:
+        files = import_measured_files(files, a)
         if "campbell" in a.what and len(a.what) > 1:
             raise PlotError("campbell reads the output of `rubsim modal`: draw it alone")
         if "tracking" in a.what and len(a.what) > 1:
@@ -1028,7 +1320,7 @@ def main(argv=None):
                     draw_campbell(ax, path, a, label, k)
                     continue
                 with open_h5(path) as f:
-                    DRAW[what](ax, f, a, label, k)
+                    drawer(f, what)(ax, f, a, label, k)
             ax.grid(True, lw=0.3)
             if not getattr(ax, "_own_legend", False) and ax.get_legend_handles_labels()[0]:
                 ax.legend(loc="best", fontsize=7)

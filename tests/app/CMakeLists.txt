@@ -1,5 +1,6 @@
 # tests of app/: the scenario reader and the `rubsim` program.
-rubsim_add_test(test_app SOURCES test_scenario.cpp test_modal.cpp test_twin.cpp LIBS rubsim_app_lib rubsim_test_support)
+rubsim_add_test(test_app SOURCES test_scenario.cpp test_modal.cpp test_twin.cpp test_measurement.cpp
+                LIBS rubsim_app_lib rubsim_test_support rubsim_hdf5)
 target_compile_definitions(test_app PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
                            RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_app rubsim)
