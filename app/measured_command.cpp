@@ -10,6 +10,7 @@
 
 #include "app/measurement.h"
 #include "app/rotor_scenario.h"
+#include "engine/format.h"
 #include "engine/h5_series.h"
 #include "rotor/rub_state.h"
 
@@ -60,7 +61,7 @@ std::string describe(const MeasuredRecord& rec, const ColumnMap& map) {
       << c.spec.describe() << " [" << (c.spec.unit.empty() ? si_unit(c.spec.dimension) : c.spec.unit)
       << "]";
     if (c.spec.scale != 1.0) o << " x " << c.spec.scale;
-    if (c.spec.offset != 0.0) o << " + " << c.spec.offset;
+    if (c.spec.offset != 0.0) o << " offset " << c.spec.offset;
     if (!c.spec.at.empty()) o << " at " << c.spec.at;
     o << ": " << *lo << " .. " << *hi << " " << si_unit(c.spec.dimension) << "\n";
   }
@@ -201,7 +202,9 @@ int measured_command(const MeasuredArgs& args) {
   if (args.rubstate) {
     history = history_of(rec, args, range);
     try {
-      classification = rotor::classify_rub(history);
+      rotor::RubStateOptions options;  // the simulation's thresholds (RS5-RS9)
+      options.contact_force_threshold = args.contact_force;  // (MR3)
+      classification = rotor::classify_rub(history, options);
     } catch (const std::invalid_argument& e) {
       throw MeasurementError(rec.file + ": " + e.what());
     }

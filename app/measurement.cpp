@@ -288,12 +288,13 @@ Table read_csv_lines(const ColumnMap& map) {
   } else {
     tab.decimal = '.';
     if (tab.delimiter != ',') {
-      const std::vector<std::string> f = split(l1, tab.delimiter);
+      // ',' when the data lines (the first 1000 after the first) have commas and no points
       bool comma = false, point = false;
-      for (const std::string& s : f) {
-        comma = comma || s.find(',') != std::string::npos;
-        point = point || s.find('.') != std::string::npos;
-      }
+      for (std::size_t i = 1; i < lines.size() && i <= 1000; ++i)
+        for (const std::string& s : split(lines[i].text, tab.delimiter)) {
+          comma = comma || s.find(',') != std::string::npos;
+          point = point || s.find('.') != std::string::npos;
+        }
       if (comma && !point) tab.decimal = ',';
     }
   }

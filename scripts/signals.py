@@ -158,20 +158,24 @@ def whirl_ratio(t, x, y, spin_hz):
 
 
 def orders(gamma, z, n):
-    """(SA8) per complete revolution: (start index, F_n, B_n) of the complex orbit z (or a real
-    signal: then F_n = B_n* and the n x component is 2 Re(F_n e^(i n gamma)))."""
+    """(SA8) per complete revolution: (first sample, F_n, B_n) of the complex orbit z (or a real
+    signal: then F_n = B_n* and the n x component is 2 Re(F_n e^(i n gamma))). The revolution's
+    ends are interpolated (linearly in gamma), so the mean runs over exactly 2 pi."""
     gamma = np.asarray(gamma, dtype=float)
     z = np.asarray(z, dtype=complex)
+    if np.any(np.diff(gamma) <= 0):
+        raise SignalError("orders: the spin angle must increase")
     rev = np.floor((gamma - gamma[0]) / (2 * math.pi) + 1e-9).astype(int)
     out = []
     for j in range(rev[-1]):
         k = np.flatnonzero(rev == j)
         if len(k) < 4:
             continue
-        k = np.append(k, k[-1] + 1)  # the sample that closes the revolution
-        g = gamma[k]
-        f = np.trapz(z[k] * np.exp(-1j * n * g), g) / (g[-1] - g[0])
-        b = np.trapz(z[k] * np.exp(1j * n * g), g) / (g[-1] - g[0])
+        a0, a1 = gamma[0] + 2 * math.pi * j, gamma[0] + 2 * math.pi * (j + 1)
+        g = np.concatenate([[a0], gamma[k][gamma[k] > a0], [a1]])
+        zz = np.interp(g, gamma, z.real) + 1j * np.interp(g, gamma, z.imag)
+        f = np.trapz(zz * np.exp(-1j * n * g), g) / (2 * math.pi)
+        b = np.trapz(zz * np.exp(1j * n * g), g) / (2 * math.pi)
         out.append((int(k[0]), complex(f), complex(b)))
     return out
 

@@ -146,9 +146,10 @@ TEST_CASE("measured CSV: missing values refused or skipped with a count", "[meas
 
 TEST_CASE("measured CSV: bad input names file, column and line", "[measured]") {
   const std::string map = "time: t\ncolumns: {x: {column: x, unit: mm}}\n";
-  CHECK_THAT(error_of("col.csv", "t,xx\n0,1\n1,2\n", map),
-             Contains("col.csv: quantity 'x': no column 'x' in the header") &&
-                 Contains("columns: 't', 'xx'") && Contains("did you mean 'xx'"));
+  CHECK_THAT(error_of("col.csv", "t,x [mm]\n0,1\n1,2\n",
+                      "time: t\ncolumns: {x: {column: 'x [um]', unit: um}}\n"),
+             Contains("col.csv: quantity 'x': no column 'x [um]' in the header") &&
+                 Contains("columns: 't', 'x [mm]'") && Contains("did you mean 'x [mm]'"));
   CHECK_THAT(error_of("back.csv", "t,x\n0,1\n2,2\n1,3\n", map),
              Contains("back.csv: line 4, column 't': time 1 s is before the time of line 3 (2 s)"));
   CHECK_THAT(error_of("dup.csv", "t,x\n0,1\n1,2\n1,3\n", map),

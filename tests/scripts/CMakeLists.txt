@@ -75,3 +75,15 @@ add_test(NAME scripts_fuzz_sweeps
                  --rubsim $<TARGET_FILE:rubsim> --command check --every 2
                  --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
 set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
+
+# Measured records (issue 19, docs/measurement-format.md): a measured-style record of the short
+# 12 mm rub run (fixture scripts_rub) through `rubsim measured`, compare.py --map and plot.py
+# --overlay --map; signals.py against computations written out in the test; and the worked
+# example of examples/measured (its stand-in record made by make_standin.py, then the workflow).
+add_test(NAME scripts_measured
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_measured.py
+                 $<TARGET_FILE:rubsim> ${PROJECT_SOURCE_DIR}/scripts
+                 ${PROJECT_SOURCE_DIR}/examples/measured ${scripts_out}/rub_u.h5
+                 ${scripts_out}/measured)
+set_tests_properties(scripts_measured PROPERTIES
+                     FIXTURES_REQUIRED scripts_rub TIMEOUT 600 LABELS scripts)
