@@ -87,3 +87,7 @@ add_test(NAME scripts_measured
                  ${scripts_out}/measured)
 set_tests_properties(scripts_measured PROPERTIES
                      FIXTURES_REQUIRED scripts_rub TIMEOUT 600 LABELS scripts)
+add_test(NAME example_measured
+         COMMAND ${PROJECT_SOURCE_DIR}/examples/measured/run_example $<TARGET_FILE:rubsim>
+                 ${scripts_out}/example_measured)
+set_tests_properties(example_measured PROPERTIES TIMEOUT 600 LABELS "example;scripts")
