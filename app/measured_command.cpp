@@ -88,11 +88,12 @@ rotor::RubHistory history_of(const MeasuredRecord& rec, const MeasuredArgs& args
   const MeasuredColumn* force = rec.find("force");
   const MeasuredColumn* fx = rec.find("force_x");
   const MeasuredColumn* fy = rec.find("force_y");
+  const MeasuredColumn* flag = rec.find("contact");
   const bool has_force = force != nullptr || (fx != nullptr && fy != nullptr);
-  if (!has_force && !args.contact_radius)
+  if (!has_force && flag == nullptr && !args.contact_radius)
     throw MeasurementError(rec.file + ": no force in the column map (force, or force_x and "
-                                      "force_y): give --contact-radius R [m] (contact where the "
-                                      "orbit radius >= R)");
+                              "force_y) and no contact flag (contact): give --contact-radius R [m] (contact "
+                                      "where the orbit radius >= R)");
   if (!args.clearance || !(*args.clearance > 0.0) || !std::isfinite(*args.clearance))
     throw MeasurementError("--rubstate needs --clearance C [m], C > 0");
   if (!(args.contact_force >= 0.0) || !std::isfinite(args.contact_force))
@@ -111,9 +112,11 @@ rotor::RubHistory history_of(const MeasuredRecord& rec, const MeasuredArgs& args
     if (has_force) {
       const double f = force != nullptr ? force->v[k] : std::hypot(fx->v[k], fy->v[k]);
       h.la_N.push_back(std::max(0.0, f));  // (MR3)
-    } else {
-      h.contact.push_back(std::hypot(x->v[k], y->v[k]) >= *args.contact_radius ? 1 : 0);
     }
+    if (flag != nullptr)
+      h.contact.push_back(flag->v[k] > 0.5 ? 1 : 0);
+    else if (!has_force)
+      h.contact.push_back(std::hypot(x->v[k], y->v[k]) >= *args.contact_radius ? 1 : 0);
   }
   if (h.t.size() < 2)
     throw MeasurementError(rec.file + ": fewer than 2 rows in --t-range " + args.t_range);

@@ -14,8 +14,9 @@
 //   (MR1) rotor centre (x_k, y_k) = quantities x, y [m] (relative to the ring centre)
 //   (MR2) spin angle gamma_k = quantity angle [rad], else from speed Omega_k [rad/s] (RS2)
 //   (MR3) contact force la_N,k = max(0, force_k) [N] (force, else |(force_x, force_y)|); contact
-//         where la_N,k > F (--contact-force); without a force: contact where |(x_k, y_k)| >= R
-//         (--contact-radius), no force record
+//         where the quantity contact > 0.5 (a rub detector's flag), else where la_N,k > F
+//         (--contact-force); without either: contact where |(x_k, y_k)| >= R (--contact-radius),
+//         no force record
 #pragma once
 
 #include <optional>

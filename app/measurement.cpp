@@ -499,10 +499,11 @@ Dimension quantity_dimension(const std::string& quantity) {
   if (kind == "speed") return Dimension::kSpeed;
   if (kind == "angle") return Dimension::kAngle;
   if (kind == "current") return Dimension::kCurrent;
-  if (kind == "value") return Dimension::kNone;
+  if (kind == "value" || kind == "contact") return Dimension::kNone;
   throw MeasurementError("unknown quantity '" + quantity +
                          "'; a quantity is KIND or KIND_NAME with KIND one of x, y (orbit "
-                         "[length]), force, speed, angle, current, value (dimensionless)");
+                         "[length]), force, speed, angle, current, contact (a flag, 1: closed), value "
+                         "(dimensionless)");
 }
 
 const char* si_unit(Dimension d) { return d == Dimension::kAny ? "SI" : units(d).front().name; }

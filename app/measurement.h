@@ -40,7 +40,8 @@ class MeasurementError : public ScenarioError {
 enum class Dimension { kTime, kLength, kForce, kSpeed, kAngle, kCurrent, kNone, kAny };
 
 /// The dimension of a quantity name: its part before the first '_' (x, y: length; force: force;
-/// speed: angular speed; angle: angle; current: current; value: dimensionless). Throws
+/// speed: angular speed; angle: angle; current: current; contact (a contact flag, > 0.5: closed)
+/// and value: dimensionless). Throws
 /// MeasurementError naming the quantity (and the known kinds) for another name.
 Dimension quantity_dimension(const std::string& quantity);
 

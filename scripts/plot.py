@@ -982,6 +982,8 @@ def _order_lines(ax, spin_hz, fmax, k, backward=False):
         for sign in ((1, -1) if backward else (1,)):
             if n * spin_hz <= fmax:
                 ax.axvline(sign * n * spin_hz, color="0.6", ls=":", lw=0.7)
+                if n > 1 and spin_hz < fmax / 30.0:
+                    continue  # lines too close for their labels: only 1x is named
                 ax.text(sign * n * spin_hz, 1.0, "%s%dx" % ("-" if sign < 0 else "", n),
                         transform=mtransforms.blended_transform_factory(ax.transData,
                                                                         ax.transAxes),
@@ -1000,7 +1002,8 @@ def draw_spectrum(ax, f, a, label, k):
     _order_lines(ax, sig.spin_hz(m), fmax, k)
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("amplitude of %s [%s]" % (name, unit))
-    title(ax, "Spectrum of %s" % name, "Hann window, %s" % sig.source)
+    if k == 0:
+        title(ax, "Spectrum of %s" % name, "Hann window, %s" % sig.source)
 
 
 def draw_fullspectrum(ax, f, a, label, k):
@@ -1015,7 +1018,8 @@ def draw_fullspectrum(ax, f, a, label, k):
     _order_lines(ax, sig.spin_hz(m), fmax, k, backward=True)
     ax.set_xlabel("whirl frequency [Hz] (< 0 backward, > 0 forward)")
     ax.set_ylabel("orbit amplitude [um]")
-    title(ax, "Full spectrum of the orbit", sig.source)
+    if k == 0:
+        title(ax, "Full spectrum of the orbit", sig.source)
 
 
 def draw_orders(ax, f, a, label, k):
@@ -1040,12 +1044,14 @@ def draw_orders(ax, f, a, label, k):
             ax.set_xlabel("time t [s] (start of the revolution)")
         col = "C%d" % ((i + 3 * k) % 10)
         lab = (label + ": " if label else "")
-        ax.plot(xs, 1e6 * np.abs([c[1] for c in comps]), "-", color=col, lw=0.9,
+        ax.plot(xs, 1e6 * np.abs([c[1] for c in comps]), "o-", color=col, lw=0.9, ms=2.5,
                 label=lab + "%dx forward" % n)
-        ax.plot(xs, 1e6 * np.abs([c[2] for c in comps]), "--", color=col, lw=0.9,
+        ax.plot(xs, 1e6 * np.abs([c[2] for c in comps]), "s--", color=col, lw=0.9, ms=2.5,
                 label=lab + "%dx backward" % n)
     ax.set_ylabel("order amplitude per revolution [um]")
-    title(ax, "Orders of the orbit", "forward and backward whirl at n x the spin, %s" % sig.source)
+    if k == 0:
+        title(ax, "Orders of the orbit", "forward and backward whirl at n x the spin, %s"
+              % sig.source)
 
 
 def draw_waterfall(ax, f, a, label, k):
@@ -1068,24 +1074,36 @@ def draw_waterfall(ax, f, a, label, k):
     if not rows:
         raise PlotError("%s: --window %g s is longer than the rows" % (f.filename, window))
     rpm = np.array([r[0] for r in rows]) * 30.0 / math.pi
-    top = max(float(np.max(r[2])) for r in rows) or 1.0
-    step = (rpm.max() - rpm.min()) / max(len(rows) - 1, 1) or 1.0
+    # over the speed for a run-up; over time (a cascade) when the speed varies by < 1 %
+    by_speed = rpm.max() - rpm.min() > 0.01 * abs(rpm.mean())
+    where = rpm if by_speed else t[0] + 0.5 * window * np.arange(len(rows))
+    if k == 0:  # the first file fixes the scales, the overlay is drawn with them
+        top = max(float(np.max(r[2])) for r in rows) or 1.0
+        step = (where.max() - where.min()) / max(len(rows) - 1, 1) or 1.0
+        ax._waterfall = (top, step, by_speed)
+    top, step, by_speed0 = getattr(ax, "_waterfall", (1.0, 1.0, by_speed))
+    if not by_speed0:
+        where = t[0] + 0.5 * window * np.arange(len(rows))
     fmax = a.fmax or float(rows[0][1][-1])
-    for (w, fr, amp), base in zip(rows, rpm):
+    for (w, fr, amp), base in zip(rows, where):
         keep = np.abs(fr) <= fmax
         ax.plot(fr[keep], base + 2.5 * step * amp[keep] / top, "-", color=COLOURS[k], lw=0.6)
-    if k == 0:
-        lo, hi = rpm.min(), rpm.max() + 2.5 * step
+    if k == 0 and by_speed0:
+        lo, hi = where.min(), where.max() + 2.5 * step
         for n in range(1, 4):
             for sign in ((1, -1) if name == "orbit" else (1,)):
                 ax.plot([sign * n * lo / 60.0, sign * n * hi / 60.0], [lo, hi], ":", color="0.5",
                         lw=0.7)
+    elif k == 0:
+        _order_lines(ax, sig.spin_hz(m), fmax, k, backward=name == "orbit")
     ax.plot([], [], "-", color=COLOURS[k], label=label)
     ax.set_xlabel("frequency [Hz]" + (" (< 0 backward whirl)" if name == "orbit" else ""))
-    ax.set_ylabel("spin speed [rpm] (spectra drawn at their speed, peak %.3g %s)"
-                  % (scale * top, unit))
-    title(ax, "Waterfall of %s" % ("the full spectrum" if name == "orbit" else name),
-          "windows of %.3g s, order lines 1x-3x, %s" % (window, sig.source))
+    ax.set_ylabel("%s (spectra drawn at theirs; peak %.3g %s)"
+                  % ("spin speed [rpm]" if by_speed0 else "window start [s]", scale * top, unit))
+    if k == 0:
+        title(ax, "Waterfall of %s" % ("the full spectrum" if name == "orbit" else name),
+              "windows of %.3g s, order lines%s, %s" % (window, " 1x-3x" if by_speed0 else "",
+                                                       sig.source))
 
 
 def draw_measured_orbit(ax, f, a, label, k):

@@ -115,6 +115,23 @@ check(len(o1) >= 20 and err1 <= 1e-3 * abs(F1) and err2 <= 1e-3 * abs(F1),
       "order components (SA8) of a known orbit over %d revolutions: 1x forward and backward, 2x "
       "(max errors %.2g, %.2g m)" % (len(o1), err1, err2))
 
+# waterfall of a run-up: a 1x forward orbit (speed 10 -> 30 Hz in 4 s) and a backward whirl at a
+# fixed 15 Hz; in every window the forward line sits at the window's mean speed, the backward one
+# at -15 Hz (to the frequency resolution 1 / window)
+tw = np.arange(0, 4.0, 1e-3)
+spin = 10.0 + 5.0 * tw                                   # [Hz]
+gw = 2 * np.pi * (10.0 * tw + 2.5 * tw ** 2)
+zw = 1e-4 * np.exp(1j * gw) + 4e-5 * np.exp(-2j * np.pi * 15.0 * tw)
+window = 0.5
+rows_w = signals.waterfall(tw, zw.real, 2 * np.pi * spin, window, y=zw.imag)
+ok_w = len(rows_w) >= 10
+for w, fr, amp in rows_w:
+    fwd = fr[int(np.argmax(np.where(fr > 0, amp, 0)))]
+    bwd = fr[int(np.argmax(np.where(fr < 0, amp, 0)))]
+    ok_w = ok_w and abs(fwd - w / (2 * np.pi)) <= 1.0 / window and abs(bwd + 15.0) <= 1.0 / window
+check(ok_w, "waterfall (SA10) of a run-up: in all %d windows the 1x forward line at the window's "
+      "speed and the backward whirl at -15 Hz" % len(rows_w))
+
 # scores against numpy on a simulated pair: la_N of the run and a distorted copy
 with h5py.File(RUB_U, "r") as fh:
     ph = fh["observers/rotor_phase/data"][:]
@@ -198,7 +215,8 @@ def compare(*args):
     return run([PY, os.path.join(SCRIPTS, "compare.py"), RUB_U, record, "--relative"] + list(args))
 
 
-p = compare("--map", nominal_map, "--align", "xcorr:force:0.05", "--json", "-")
+p = compare("--map", nominal_map, "--align", "xcorr:force:0.05", "--contact-force", "50",
+            "--json", "-")
 check(p.returncode == 0, "compare.py --map --align xcorr:force ran: " + p.stderr.strip())
 res = json.loads(p.stdout) if p.returncode == 0 else {}
 shift = res.get("shift_s", float("nan"))
@@ -237,7 +255,8 @@ rs = res.get("rub_state") or {}
 check(rs.get("compared", 0) >= 8 and rs.get("agree") == rs.get("compared"),
       "compare: rub state side by side, %s of %s revolutions agree" % (rs.get("agree"),
                                                                        rs.get("compared")))
-p = compare("--map", nominal_map, "--align", "xcorr:force:0.05", "--revolutions")
+p = compare("--map", nominal_map, "--align", "xcorr:force:0.05", "--contact-force", "50",
+            "--revolutions")
 check(p.returncode == 0 and "rms error" in p.stdout and "whirl ratio" in p.stdout
       and "(switch)" in p.stdout, "compare prints the table, the orbit and the revolutions:\n"
       + p.stdout)
@@ -245,10 +264,11 @@ check(p.returncode == 0 and "rms error" in p.stdout and "whirl ratio" in p.stdou
 # the run itself as a "record": 0 error, correlation 1
 self_csv = os.path.join(OUT, "self.csv")
 with open(self_csv, "w") as fh:
-    fh.write("t,x,y,F,gamma\n")
-    for r in zip(ts, xs, ys, las, ph[:, col["gamma"]]):
+    fh.write("t,x,y,F,gamma,closed\n")
+    for r in zip(ts, xs, ys, las, ph[:, col["gamma"]], ph[:, col["contact"]]):
         fh.write(",".join(repr(float(v)) for v in r) + "\n")
-self_map = "{time: t, columns: {x: x, y: y, force: F, angle: gamma}, file: %s}" % self_csv
+self_map = ("{time: t, columns: {x: x, y: y, force: F, angle: gamma, contact: closed}, file: %s}"
+            % self_csv)
 p = run([PY, os.path.join(SCRIPTS, "compare.py"), RUB_U, self_csv, "--relative", "--map", self_map,
          "--json", "-"])
 r2 = json.loads(p.stdout) if p.returncode == 0 else {"scores": {}}
