@@ -10,7 +10,7 @@
 
 #include "app/measurement.h"
 #include "app/rotor_scenario.h"
-#include "engine/format.h"
+#include "base/format.h"
 #include "engine/h5_series.h"
 #include "rotor/rub_state.h"
 

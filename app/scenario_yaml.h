@@ -17,7 +17,7 @@
 
 #include "app/measurement.h"
 #include "app/scenario.h"
-#include "engine/format.h"
+#include "base/format.h"
 #include "engine/time_function.h"
 
 namespace rubsim::scenario_yaml {

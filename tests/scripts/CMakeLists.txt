@@ -91,3 +91,16 @@ add_test(NAME example_measured
          COMMAND ${PROJECT_SOURCE_DIR}/examples/measured/run_example $<TARGET_FILE:rubsim>
                  ${scripts_out}/example_measured)
 set_tests_properties(example_measured PROPERTIES TIMEOUT 600 LABELS "example;scripts")
+
+# The layer order (docs/decisions/0008-layers.md): the tree follows it, and a deliberate
+# violation in a scratch copy is reported.
+add_test(NAME scripts_layers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py
+                 ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_layers PROPERTIES TIMEOUT 60 LABELS scripts)
+
+# The code of docs/user-guide.md's rotor walkthrough is the compiled examples/custom_rotor.cpp.
+add_test(NAME scripts_user_guide_code
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/doc_code.py
+                 ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
+set_tests_properties(scripts_user_guide_code PROPERTIES TIMEOUT 60 LABELS scripts)
