@@ -14,7 +14,8 @@ rubsim_add_library(rubsim_app_lib EXPORT scenario HEADERS app
 find_package(MPI COMPONENTS C QUIET)
 find_package(Threads REQUIRED)
 
-add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp measured_command.cpp)
+add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp measured_command.cpp
+               animate_command.cpp)
 target_link_libraries(rubsim PRIVATE rubsim_app_lib CLI11::CLI11 Threads::Threads rubsim_flags)
 # `rubsim plot` / `rubsim compare` run the scripts of the source tree (app/script_commands.h).
 target_compile_definitions(rubsim PRIVATE RUBSIM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
