@@ -18,10 +18,13 @@
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
 #include "contacts/geometry.h"
+#include "elements/actuator.h"
+#include "elements/regularised.h"
+#include "engine/control.h"
 #include "engine/data.h"
+#include "engine/element.h"
 #include "engine/h5_series.h"
 #include "engine/model.h"
-#include "engine/element.h"
 #include "rotor/beam_element.h"
 
 namespace rubsim {
@@ -121,6 +124,30 @@ struct ContactDraw {
   H5Table result;     ///< its data in the result file
   int c_la_N = -1, c_la_T1 = -1, c_la_T2 = -1, c_g_N = -1, c_active = -1;
   int point_series = -1, circles_series = -1;
+};
+
+/// A Hunt-Crossley contact (a force element) as drawn (A4, A5'), with its columns in the result.
+struct HuntCrossleyDraw {
+  const HuntCrossleyContact* element = nullptr;
+  std::string group;  ///< links/<name> in the result
+  H5Table result;
+  int c_g_N = -1, c_delta_dot = -1, c_F_N = -1, c_F_T = -1, c_closed = -1;
+  int point_series = -1, circles_series = -1;
+};
+
+/// A sensor on a frame as drawn (A6): the frame and the measured world axis.
+struct SensorDraw {
+  int index = -1;  ///< into Model::sensors
+  int frame = -1;
+  Vec3 axis = Vec3::UnitZ();
+  std::string grid;  ///< its grid's name in the XDMF
+};
+
+/// An actuator as drawn (A7): the segment stator frame - armature frame, its columns in the result.
+struct ActuatorDraw {
+  const Actuator* element = nullptr;
+  std::string group, grid;
+  H5Table result;
 };
 
 /// Reads `group` of the result, turning a missing group into AnimateError.
@@ -243,6 +270,15 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
           model.frames[static_cast<size_t>(c.frame2)].body == static_cast<int>(b))
         radius = std::max(radius, c.radius2);
     }
+    for (const auto& e : model.force_elements) {  // the same for a Hunt-Crossley contact
+      const auto* hc = dynamic_cast<const HuntCrossleyContact*>(e.get());
+      if (!hc || hc->parameters().kind == ContactKind::kCircleInCircle) continue;
+      const HuntCrossleyParameters& p = hc->parameters();
+      if (model.frames[static_cast<size_t>(p.frame1)].body == static_cast<int>(b)) radius = std::max(radius, p.radius1);
+      if (p.kind == ContactKind::kSphereSphere &&
+          model.frames[static_cast<size_t>(p.frame2)].body == static_cast<int>(b))
+        radius = std::max(radius, p.radius2);
+    }
     bodies.push_back(body_frame[b]);
     body_radius.push_back(radius);
   }
@@ -292,6 +328,106 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
   std::vector<Eigen::MatrixXd> contact_rows;
   for (const ContactDraw& d : contact_draw) contact_rows.push_back(series_of(result, d.group));
 
+  // The grids' names so far, so that a sensor or actuator named like one gets a suffix.
+  std::vector<std::string> grid_names{"bodies", "links"};
+  for (const RotorDraw& r : rotor_draw) grid_names.insert(grid_names.end(), {r.rotor->name, r.rotor->name + " disks"});
+  for (const Contact& c : model.contacts) grid_names.insert(grid_names.end(), {c.name + " contact", c.name + " circles"});
+  auto grid_name = [&](const std::string& name, const std::string& suffix) {
+    std::string g = name;
+    while (std::find(grid_names.begin(), grid_names.end(), g) != grid_names.end()) g += " " + suffix;
+    grid_names.push_back(g);
+    return g;
+  };
+  // Checks a force element's or the sensors' series against the bodies' rows and finds columns.
+  auto element_table = [&](const std::string& group, std::vector<std::string>& labels) {
+    const Eigen::MatrixXd d = series_of(result, group, &labels);
+    if (d.rows() != t_all.size())
+      throw AnimateError("'" + result + "': " + group + "/data has " + std::to_string(d.rows()) +
+                         " rows, the bodies " + std::to_string(t_all.size()));
+    return H5Table{result_ref, "/" + group + "/data", static_cast<long>(d.rows()),
+                   static_cast<long>(d.cols())};
+  };
+  auto column = [&](const std::string& group, const std::vector<std::string>& labels,
+                    const std::string& symbol) {
+    const int c = find_column(labels, symbol);
+    if (c < 0)
+      throw AnimateError("'" + result + "': " + group + "/data has no " + symbol + " column");
+    return c;
+  };
+  // (A5') the Hunt-Crossley contacts and (A7) the actuators among the force elements.
+  std::vector<HuntCrossleyDraw> hc_draw;
+  std::vector<ActuatorDraw> actuator_draw;
+  for (const auto& e : model.force_elements) {
+    if (const auto* hc = dynamic_cast<const HuntCrossleyContact*>(e.get())) {
+      HuntCrossleyDraw d;
+      d.element = hc;
+      d.group = "links/" + hc->name();
+      std::vector<std::string> labels;
+      d.result = element_table(d.group, labels);
+      d.c_g_N = column(d.group, labels, "g_N");
+      d.c_delta_dot = column(d.group, labels, "delta'");
+      d.c_F_N = column(d.group, labels, "F_N");
+      d.c_F_T = column(d.group, labels, "|F_T|");
+      d.c_closed = column(d.group, labels, "closed");
+      grid_names.insert(grid_names.end(), {hc->name() + " contact", hc->name() + " circles"});
+      hc_draw.push_back(d);
+    } else if (const auto* a = dynamic_cast<const Actuator*>(e.get())) {
+      ActuatorDraw d;
+      d.element = a;
+      d.group = "links/" + a->name();
+      actuator_draw.push_back(d);
+    }
+  }
+  for (ActuatorDraw& d : actuator_draw) {
+    std::vector<std::string> labels;
+    d.result = element_table(d.group, labels);
+    d.grid = grid_name(d.element->name(), "actuator");
+  }
+  // (A6) the sensors on a frame, and the length of their axis segment.
+  std::vector<SensorDraw> sensor_draw;
+  for (size_t i = 0; i < model.sensors.size(); ++i) {
+    const Sensor& sen = model.sensors[i];
+    if (sen.kind != SensorKind::kPosition && sen.kind != SensorKind::kVelocity &&
+        sen.kind != SensorKind::kAngle && sen.kind != SensorKind::kAngularVelocity)
+      continue;
+    if (sen.frame < 0 || sen.frame >= static_cast<int>(model.frames.size()) ||
+        (sen.kind != SensorKind::kAngle && (sen.axis < 0 || sen.axis > 2)))
+      throw AnimateError("'" + result + "': sensor '" + sen.name + "' of the stored scenario has no "
+                         "frame or axis to draw (frame " + std::to_string(sen.frame) + ", axis " +
+                         std::to_string(sen.axis) + ")");
+    SensorDraw d;
+    d.index = static_cast<int>(i);
+    d.frame = sen.frame;
+    d.axis = sen.kind == SensorKind::kAngle ? Vec3::UnitZ() : Vec3::Unit(sen.axis);
+    d.grid = grid_name(sen.name, "sensor");
+    sensor_draw.push_back(d);
+  }
+  H5Table sensor_table;
+  if (!sensor_draw.empty()) {
+    std::vector<std::string> labels;
+    sensor_table = element_table("observers/sensors", labels);
+    if (labels.size() != 1 + model.sensors.size())
+      throw AnimateError("'" + result + "': observers/sensors/data has " +
+                         std::to_string(labels.size()) + " columns; the stored scenario's " +
+                         std::to_string(model.sensors.size()) + " sensors need 1 + " +
+                         std::to_string(model.sensors.size()) + " (time, one per sensor)");
+  }
+  double sensor_length = 0.0;  // (A6) kSensorLength times the size of the model in q0
+  {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Vec3& r : r_ref) {
+      lo = lo.cwiseMin(r);
+      hi = hi.cwiseMax(r);
+    }
+    for (const RotorDraw& r : rotor_draw)
+      for (double z : r.rotor->rotor.z) {
+        lo = lo.cwiseMin(Vec3(0.0, 0.0, z));
+        hi = hi.cwiseMax(Vec3(0.0, 0.0, z));
+      }
+    const double size = r_ref.empty() && rotor_draw.empty() ? 0.0 : (hi - lo).norm();
+    sensor_length = size > 0.0 && std::isfinite(size) ? kSensorLength * size : kSensorLengthMin;
+  }
+
   // The companion file: one series per element (docs/hdf5-layout.md).
   const int F = static_cast<int>(rows.size());
   H5Writer out(companion);
@@ -299,6 +435,7 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
                     "rubsim animate: geometry of the result file's rows as drawn (docs/animation.md)");
   out.set_attribute("", "result", result);
   out.set_attribute("", "scale [-]", S);
+  if (!sensor_draw.empty()) out.set_attribute("", "sensor segment [m]", sensor_length);
   auto xyz_labels = [](const std::string& what, int n) {
     std::vector<std::string> l{"time"};
     for (int i = 0; i < n; ++i)
@@ -326,6 +463,25 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
       d.circles_series = out.add_series(g + "/circles", "disk and ring circles as drawn (A4)",
                                         xyz_labels("point", 2 * kCirclePoints));
   }
+  for (HuntCrossleyDraw& d : hc_draw) {
+    const std::string g = "contacts/" + d.element->name();
+    d.point_series = out.add_series(g + "/point", "Hunt-Crossley contact point as drawn and force "
+                                    "F_N n + F_T on contour 1 (A5')",
+                                    {"time", "x [m]", "y [m]", "z [m]", "F_x [N]", "F_y [N]", "F_z [N]"});
+    if (d.element->parameters().kind == ContactKind::kCircleInCircle)
+      d.circles_series = out.add_series(g + "/circles", "disk and ring circles as drawn (A4)",
+                                        xyz_labels("point", 2 * kCirclePoints));
+  }
+  const int ns = static_cast<int>(sensor_draw.size()), na = static_cast<int>(actuator_draw.size());
+  const int sensors_series =
+      ns > 0 ? out.add_series("sensors/segments", "each sensor's frame as drawn and the end of its "
+                              "measured axis, sensor segment [m] along it (A6)",
+                              xyz_labels("point", 2 * ns))
+             : -1;
+  const int actuators_series =
+      na > 0 ? out.add_series("actuators/segments", "stator frame and armature frame of each "
+                              "actuator as drawn (A7)", xyz_labels("point", 2 * na))
+             : -1;
   const int nb = static_cast<int>(bodies.size());
   int body_series[4] = {-1, -1, -1, -1};
   if (nb > 0) {
@@ -342,6 +498,21 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
                               xyz_labels("point", 2 * nl))
              : -1;
   out.start_swmr();
+
+  // (A4) the contact geometry at the drawn frames (contacts/geometry.h (K1), (K2), (K4)).
+  auto drawn_geometry = [&](ContactKind kind, int frame1, int frame2, double radius1,
+                            double radius2, const Vec3& normal) {
+    const FrameState& F2 = data.frames[static_cast<size_t>(frame2)];
+    const Vec3 p1 = drawn(frame1), p2 = drawn(frame2);
+    switch (kind) {
+      case ContactKind::kSpherePlane: return sphere_plane(p1, radius1, p2, F2.R * normal);
+      case ContactKind::kCircleInCircle:
+        return circle_in_circle(p1, radius1, p2, radius1 + S * (radius2 - radius1), F2.R.col(2),
+                                F2.R.col(0));
+      case ContactKind::kSphereSphere: break;
+    }
+    return sphere_sphere(p1, radius1, p2, radius2, F2.R.col(1));
+  };
 
   std::vector<double> buf;
   for (long k : rows) {
@@ -387,17 +558,8 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
       const FrameState& F2 = data.frames[static_cast<size_t>(c.frame2)];
       const Vec3 p1 = drawn(c.frame1), p2 = drawn(c.frame2);
       const Vec3 axis = F2.R.col(2);
-      ContactGeometry geo;
       const double R_ring = c.radius1 + S * (c.radius2 - c.radius1);
-      switch (c.kind) {
-        case ContactKind::kSpherePlane: geo = sphere_plane(p1, c.radius1, p2, F2.R * c.normal); break;
-        case ContactKind::kCircleInCircle:
-          geo = circle_in_circle(p1, c.radius1, p2, R_ring, axis, F2.R.col(0));
-          break;
-        case ContactKind::kSphereSphere:
-          geo = sphere_sphere(p1, c.radius1, p2, c.radius2, F2.R.col(1));
-          break;
-      }
+      ContactGeometry geo = drawn_geometry(c.kind, c.frame1, c.frame2, c.radius1, c.radius2, c.normal);
       if (c.friction == FrictionKind::kPlanar ||
           (c.friction == FrictionKind::kSpatial && c.kind == ContactKind::kCircleInCircle))
         planar_tangents(axis, geo);
@@ -415,6 +577,45 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
         append_circle(p2, R_ring, buf);
         out.append(d.circles_series, t, buf.data(), static_cast<int>(buf.size()));
       }
+    }
+    for (const HuntCrossleyDraw& d : hc_draw) {
+      // (A5') the point at the drawn frames, the force F_N n + F_T of the element's own state
+      // (elements/regularised.h (H1)-(H4)) at the row: the values of links/<name>.
+      const HuntCrossleyParameters& p = d.element->parameters();
+      HuntCrossleyState st;
+      try {
+        st = d.element->state(model, data);
+      } catch (const std::exception& e) {
+        throw AnimateError("'" + result + "': Hunt-Crossley contact '" + p.name + "' at t = " +
+                           num(t) + " s: " + e.what());
+      }
+      const ContactGeometry geo = drawn_geometry(p.kind, p.frame1, p.frame2, p.radius1, p.radius2, p.normal);
+      const Vec3 force = st.F_N * st.n + st.F_T;
+      const double row[6] = {geo.p2.x(), geo.p2.y(), geo.p2.z(), force.x(), force.y(), force.z()};
+      out.append(d.point_series, t, row, 6);
+      if (d.circles_series >= 0) {
+        buf.clear();
+        append_circle(drawn(p.frame1), p.radius1, buf);
+        append_circle(drawn(p.frame2), p.radius1 + S * (p.radius2 - p.radius1), buf);
+        out.append(d.circles_series, t, buf.data(), static_cast<int>(buf.size()));
+      }
+    }
+    if (ns > 0) {
+      buf.clear();
+      for (const SensorDraw& d : sensor_draw) {
+        const Vec3 p = drawn(d.frame), q = p + sensor_length * d.axis;
+        buf.insert(buf.end(), {p.x(), p.y(), p.z(), q.x(), q.y(), q.z()});
+      }
+      out.append(sensors_series, t, buf.data(), ns * 6);
+    }
+    if (na > 0) {
+      buf.clear();
+      for (const ActuatorDraw& d : actuator_draw)
+        for (int f : {d.element->stator_frame(), d.element->armature_frame()}) {
+          const Vec3 p = drawn(f);
+          buf.insert(buf.end(), {p.x(), p.y(), p.z()});
+        }
+      out.append(actuators_series, t, buf.data(), na * 6);
     }
     if (nb > 0) {
       buf.clear();
@@ -457,6 +658,7 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
     << "<Xdmf Version=\"3.0\">\n<Domain>\n"
     << "<Information Name=\"scale\" Value=\"" << num(S) << "\"/>\n"
     << "<Information Name=\"result\" Value=\"" << xml(result_ref) << "\"/>\n";
+  if (ns > 0) x << "<Information Name=\"sensor segment [m]\" Value=\"" << num(sensor_length) << "\"/>\n";
   // The topologies, the same at every row.
   std::vector<std::string> shaft_topology, disks_topology;
   for (const RotorDraw& r : rotor_draw) {
@@ -466,6 +668,12 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
   const std::string circles_topology = polyline_indices(2, kCirclePoints, true);
   const std::string bodies_topology = polyline_indices(1, nb, false);
   const std::string links_topology = polyline_indices(nl, 2, false);
+  const std::string segment_topology = polyline_indices(1, 2, false);
+  // A value of the result at row k as a one-cell attribute.
+  auto cell_value = [&](const std::string& name, const H5Table& t, long k, int col) {
+    return "<Attribute Name=\"" + xml(name) + "\" Center=\"Cell\" AttributeType=\"Scalar\">" +
+           slab(t, k, col, 1, "1") + "</Attribute>";
+  };
   std::ostringstream radius_item;
   radius_item << "<DataItem Dimensions=\"" << nb << "\" NumberType=\"Float\" Precision=\"8\" "
               << "Format=\"XML\">";
@@ -521,6 +729,49 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
           << slab(d.result, k, d.c_active, 1, "1") << "</Attribute>";
       x << "</Grid>\n";
     }
+    for (const HuntCrossleyDraw& d : hc_draw) {
+      const std::string& name = d.element->name();
+      const std::string g = "contacts/" + name;
+      if (d.circles_series >= 0)
+        x << "<Grid Name=\"" << xml(name) << " circles\"><Topology TopologyType=\"Polyline\" "
+          << "NumberOfElements=\"2\" NodesPerElement=\"" << kCirclePoints + 1 << "\">"
+          << circles_topology << "</Topology><Geometry GeometryType=\"XYZ\">"
+          << slab(table(g + "/circles", 1 + 6 * kCirclePoints), j, 1, 6 * kCirclePoints,
+                  std::to_string(2 * kCirclePoints) + " 3")
+          << "</Geometry></Grid>\n";
+      x << "<Grid Name=\"" << xml(name) << " contact\"><Topology TopologyType=\"Polyvertex\" "
+        << "NumberOfElements=\"1\" NodesPerElement=\"1\"/><Geometry GeometryType=\"XYZ\">"
+        << slab(table(g + "/point", 7), j, 1, 3, "1 3") << "</Geometry>"
+        << "<Attribute Name=\"force [N]\" Center=\"Node\" AttributeType=\"Vector\">"
+        << slab(table(g + "/point", 7), j, 4, 3, "1 3") << "</Attribute>";
+      const std::pair<const char*, int> values[5] = {{"F_N [N]", d.c_F_N},
+                                                     {"|F_T| [N]", d.c_F_T},
+                                                     {"g_N [m]", d.c_g_N},
+                                                     {"delta' [m/s]", d.c_delta_dot},
+                                                     {"closed [-]", d.c_closed}};
+      for (const auto& [label, col] : values)
+        x << "<Attribute Name=\"" << xml(label) << "\" Center=\"Node\" AttributeType=\"Scalar\">"
+          << slab(d.result, k, col, 1, "1") << "</Attribute>";
+      x << "</Grid>\n";
+    }
+    for (int i = 0; i < ns; ++i) {
+      const SensorDraw& d = sensor_draw[static_cast<size_t>(i)];
+      x << "<Grid Name=\"" << xml(d.grid) << "\"><Topology TopologyType=\"Polyline\" "
+        << "NumberOfElements=\"1\" NodesPerElement=\"2\">" << segment_topology << "</Topology>"
+        << "<Geometry GeometryType=\"XYZ\">"
+        << slab(table("sensors/segments", 1 + 6 * ns), j, 1 + 6 * i, 6, "2 3") << "</Geometry>"
+        << cell_value("measured", sensor_table, k, 1 + d.index) << "</Grid>\n";
+    }
+    for (int i = 0; i < na; ++i) {
+      const ActuatorDraw& d = actuator_draw[static_cast<size_t>(i)];
+      x << "<Grid Name=\"" << xml(d.grid) << "\"><Topology TopologyType=\"Polyline\" "
+        << "NumberOfElements=\"1\" NodesPerElement=\"2\">" << segment_topology << "</Topology>"
+        << "<Geometry GeometryType=\"XYZ\">"
+        << slab(table("actuators/segments", 1 + 6 * na), j, 1 + 6 * i, 6, "2 3") << "</Geometry>"
+        << cell_value("i [A]", d.result, k, 1 + Actuator::kCurrent)
+        << cell_value("x [m]", d.result, k, 1 + Actuator::kDisplacement)
+        << cell_value("F [N]", d.result, k, 1 + Actuator::kForce) << "</Grid>\n";
+    }
     if (nb > 0) {
       x << "<Grid Name=\"bodies\"><Topology TopologyType=\"Polyvertex\" NumberOfElements=\"1\" "
         << "NodesPerElement=\"" << nb << "\">" << bodies_topology << "</Topology>"
@@ -558,7 +809,9 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
   s.scale = S;
   s.rotors = static_cast<int>(rotor_draw.size());
   s.bodies = nb;
-  s.contacts = static_cast<int>(contact_draw.size());
+  s.contacts = static_cast<int>(contact_draw.size() + hc_draw.size());
+  s.sensors = ns;
+  s.actuators = na;
   s.links = nl;
   return s;
 }
@@ -566,8 +819,8 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
 void add_animate_command(CLI::App& app, AnimateArgs& args) {
   CLI::App* a = app.add_subcommand(
       "animate",
-      "XDMF time series of a result file for ParaView: shaft, disks, ring, bodies, contact "
-      "force (docs/animation.md)");
+      "XDMF time series of a result file for ParaView: shaft, disks, ring, bodies, links, "
+      "actuators, sensors, contact force (docs/animation.md)");
   a->add_option("RESULT", args.result, "result file of `rubsim run` (HDF5)")->required();
   a->add_option("-o,--output", args.output,
                 "XDMF file (default: RESULT with .xdmf); the geometry goes beside it as "
@@ -615,7 +868,8 @@ int animate_command(const AnimateArgs& args) {
     std::cout << "rubsim animate: wrote " << s.xdmf << " and " << s.companion << ": " << s.frames
               << " frames, scale " << num(s.scale) << ", " << s.rotors << " rotor(s), " << s.bodies
               << " bod" << (s.bodies == 1 ? "y" : "ies") << ", " << s.contacts << " contact(s), "
-              << s.links << " link segment(s)\n";
+              << s.links << " link segment(s), " << s.sensors << " sensor(s), " << s.actuators
+              << " actuator(s)\n";
   return 0;
 }
 

@@ -17,11 +17,23 @@
 //   (A5) contact     the contact point (contacts/geometry.h (K1), (K2), (K4) at the drawn
 //                    frames) and the force on contour 1, la_N n + la_T1 t1 + la_T2 t2 [N], from
 //                    the row's average forces over the output interval (S11a)
+//   (A5') Hunt-Crossley  a regularised contact (elements/regularised.h, a force element) drawn as
+//                    (A4), (A5): the point by the same kernels at the drawn frames, the force
+//                    F_N n + F_T [N] of the element's state at the row (the values of its
+//                    links/<name> columns: the force at the row's state, not an average)
+//   (A6) sensors     a sensor on a frame (position, velocity, angle, angular velocity;
+//                    engine/control.h) as a segment from its frame as drawn (A3) along its
+//                    measured world axis (e_x, e_y, e_z; the angle: e_z), kSensorLength times
+//                    the model's size long; the measured value from observers/sensors
+//   (A7) actuators   an actuator (elements/actuator.h) as the segment stator frame - armature
+//                    frame as drawn (A3), with its i, x and F from links/<name>
 //
 // Written: OUT.xdmf (XDMF 3, XML) and OUT.anim.h5 beside it (the computed geometry, one series per
 // element in the h5plotserie layout of docs/hdf5-layout.md). The XDMF points into the result file
 // itself for what it stores (the contacts' la_N, g_N and active per row), and into OUT.anim.h5
-// for what had to be computed; nothing of the result is copied.
+// for what had to be computed; nothing of the result is copied. (The Hunt-Crossley contacts'
+// g_N, delta', F_N, |F_T|, closed, the sensors' measured values and the actuators' i, x, F the
+// same way.)
 //
 //   rubsim animate RESULT.h5 [-o OUT.xdmf] [--scale S] [--t-range A,B] [--every N] [--quiet]
 #pragma once
@@ -41,6 +53,11 @@ namespace rubsim {
 constexpr double kRotorScale = 100.0;
 /// Points of a drawn circle (A4).
 constexpr int kCirclePoints = 48;
+/// (A6) length of a sensor's axis segment: this fraction of the diagonal of the model's bounding
+/// box in q0 (the frames and the rotor nodes; 37 mm on the 12 mm rig with its linkage) ...
+constexpr double kSensorLength = 0.05;
+/// ... or this [m] for a model of zero extent.
+constexpr double kSensorLengthMin = 0.01;
 
 /// Bad input to `rubsim animate` (exit code 1); what() names the file and the quantity.
 class AnimateError : public std::runtime_error {
@@ -61,6 +78,7 @@ struct AnimateSummary {
   int frames = 0;               ///< time steps in the series
   double scale = 1.0;           ///< S used
   int rotors = 0, bodies = 0, contacts = 0, links = 0;  ///< elements drawn
+  int sensors = 0, actuators = 0;                       ///< (A6), (A7)
 };
 
 /// Writes the animation of the result file `result` to `xdmf` and its companion (the name with

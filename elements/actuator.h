@@ -141,6 +141,8 @@ class Actuator : public ForceElement {
   void output(const Model& model, const Data& data, double* values) const override;
 
   const ActuatorParameters& parameters() const { return p_; }
+  int stator_frame() const { return stator_frame_; }      ///< Model::frames index
+  int armature_frame() const { return armature_frame_; }  ///< Model::frames index
   /// Actuator displacement x [m] at the state of `data` (after the frames are evaluated).
   double displacement(const Data& data) const;
 
