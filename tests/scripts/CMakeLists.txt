@@ -90,8 +90,9 @@ add_test(NAME scripts_user_guide_code
 set_tests_properties(scripts_user_guide_code PROPERTIES TIMEOUT 60 LABELS scripts)
 
 # Animation (issue 26): `rubsim animate` on the short rub run (Craig-Bampton rotor, mounted ring),
-# a short run of the hammer catch on the active auxiliary bearing (full FE rotor, the linkage; to
-# 0.05 s, before the impact) and the disk in a ring; the XDMF resolved with xml.etree + h5py
+# a short run of the hammer catch on the active auxiliary bearing (full FE rotor, the linkage, the
+# sensors and actuators; to 0.05 s, before the impact), the controlled rub run (the linkage
+# moving), a short Hunt-Crossley run and the disk in a ring; the XDMF resolved with xml.etree + h5py
 # (scripts_animate), read and rendered by ParaView (scripts_animate_paraview), orbit movies
 # counted frame by frame (scripts_movie). The last two are skipped (exit 77, a SKIPPED line)
 # where the optional paraview / ffmpeg packages of scripts/setup are missing.
@@ -100,13 +101,20 @@ add_test(NAME scripts_run_hammer_controlled
                  -o ${scripts_out}/hammer_c.h5 --t-end 0.05 --quiet)
 set_tests_properties(scripts_run_hammer_controlled PROPERTIES
                      FIXTURES_SETUP scripts_hammer TIMEOUT 120 LABELS scripts)
+# The Hunt-Crossley rub contact (a force element), short: the rotor in the ring from 4 ms.
+add_test(NAME scripts_run_hunt_crossley
+         COMMAND rubsim run ${CMAKE_CURRENT_SOURCE_DIR}/rig12_hammer_hunt_crossley.yaml
+                 -o ${scripts_out}/hc.h5 --t-end 0.03 --quiet)
+set_tests_properties(scripts_run_hunt_crossley PROPERTIES
+                     FIXTURES_SETUP scripts_hunt_crossley TIMEOUT 120 LABELS scripts)
 add_test(NAME scripts_animate
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py $<TARGET_FILE:rubsim>
-                 ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5 ${scripts_out}/ring.h5
-                 ${scripts_out}/rig12_modal.h5 ${scripts_out}/animate)
+                 ${scripts_out}/rub_u.h5 ${scripts_out}/rub_c.h5 ${scripts_out}/hammer_c.h5
+                 ${scripts_out}/hc.h5 ${scripts_out}/ring.h5 ${scripts_out}/rig12_modal.h5
+                 ${scripts_out}/animate)
 set_tests_properties(scripts_animate PROPERTIES
-                     FIXTURES_REQUIRED "scripts_ring;scripts_rub;scripts_hammer" TIMEOUT 300
-                     LABELS scripts)
+                     FIXTURES_REQUIRED "scripts_ring;scripts_rub;scripts_hammer;scripts_hunt_crossley"
+                     TIMEOUT 300 LABELS scripts)
 add_test(NAME scripts_animate_paraview
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate_paraview.py
                  $<TARGET_FILE:rubsim> ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5
