@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 import check_helpers as h  # noqa: E402
@@ -58,8 +59,14 @@ def paraview_read(result, name, steps, extra=()):
     argv = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "pvpython", PV_DUMP, xdmf, npz, png,
             ",".join(str(s) for s in steps)]
     code, so, se = h.run(argv)
-    if code not in (0, 1):  # killed by a signal: Xvfb's GLX not ready under load; once more
-        print("note: pvpython exited %d (%s); retrying once" % (code, se.strip().splitlines()[-1:]))
+    # Killed by a signal while creating its window (Xvfb's GLX not ready under load): up to three
+    # more tries, each counted in the output; a read or render error (exit 1) is not retried.
+    for attempt in range(2, 5):
+        if code in (0, 1):
+            break
+        print("note: pvpython exited %d (%s); try %d of 4"
+              % (code, se.strip().splitlines()[-1:], attempt))
+        time.sleep(2.0)
         code, so, se = h.run(argv)
     if not check(code == 0 and os.path.isfile(npz), "%s: pvpython reads and renders it (%s)"
                  % (name, so.strip().splitlines()[-1] if code == 0 else (so + se).strip()[-600:])):
