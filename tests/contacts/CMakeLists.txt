@@ -26,3 +26,6 @@ rubsim_add_test(test_contacts_regularised_alloc SOURCES test_regularised_no_mall
                 LIBS rubsim_elements)
 
 target_sources(test_contacts_regularised_alloc PRIVATE $<TARGET_OBJECTS:rubsim_malloc_counter>)
+
+# Oracles of the contact geometry kernels (contacts/geometry.h).
+rubsim_add_test(test_contacts_geometry SOURCES test_geometry.cpp LIBS rubsim_contacts)

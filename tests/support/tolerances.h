@@ -23,6 +23,17 @@ constexpr double kCondensation = 1e-12;
 /// The accuracy the fclib replays must reach, the Siconos measure (Q6) [-]: issue 7's target.
 constexpr double kFclibError = 1e-8;
 
+// ---- contacts: geometry kernels (contacts/geometry.h), test_geometry.cpp ---------------------
+/// Normals against central differences (h = 1e-6 m) of the gap at positions and radii of order
+/// 0.001..1 m: truncation h^2 |g'''| / 6 <= h^2 / (6 |d|^2) (|d| >= 1 mm in (K2)) and round-off
+/// eps |x| / h, both ~2e-9 at h = 1e-7 m. Measured <= 3.3e-9; 1e-7, while a wrong sign or a
+/// missing projection is an error of order 1.
+constexpr double kGeometryFd = 1e-7;
+/// The normal of a disk 1 um off the ring centre against the coincident-centre fallback: the
+/// cancellation in c_d - c_r of centres |c| <= 1.8 m, eps |c| / 1e-6 m = 4e-10. Measured ~1e-10;
+/// 1e-8.
+constexpr double kGeometryCancellation = 1e-8;
+
 // ---- contacts: regularised Hunt-Crossley contact (elements/regularised.h) -------------------
 /// The law (H2), (H4) and the wrenches (H5) against their closed forms: round-off of a few
 /// products of order 1 (measured 0 at printed precision); 1e-12.
