@@ -96,6 +96,16 @@ constexpr double kIntegratorAgreement = 1e-2;
 /// conservation of the quadratic energy up to round-off).
 constexpr double kLinearEnergy = 1e-9;
 
+// ---- engine: oracles of the rows, the factor and the output (test_rows, test_factor, ...) ------
+/// Rows gd = W u + w against central differences (h = 1e-6) of g and of the material points'
+/// tangential displacement, state and velocities of order 1, lever arms <= 0.5 m: truncation
+/// h^2 |g'''| / 6 and round-off eps / h ~ 2e-10. Measured <= 1.2e-9 (40 states, 56 rows); 1e-7, while a wrong lever arm
+/// or sign is an error of order 0.01 and more.
+constexpr double kRowsFd = 1e-7;
+/// Fixed joints holding a loaded body: the reaction La / dt against the applied force and moment,
+/// relative: one body, exact block solve at prox tolerance 1e-14; measured equal at the 10 digits printed; 1e-9.
+constexpr double kFixedJointReaction = 1e-9;
+
 // ---- engine: explicit forces at the predicted positions (S1a), test_explicit_forces.cpp ------
 /// One step of the rigid oscillator against its closed-form matrix and determinant (entries of
 /// order 1, a few products): measured 3.5e-18 (entries) and 1.1e-16 (det); 1e-12.
