@@ -106,6 +106,12 @@ constexpr double kRowsFd = 1e-7;
 /// relative: one body, exact block solve at prox tolerance 1e-14; measured equal at the 10 digits printed; 1e-9.
 constexpr double kFixedJointReaction = 1e-9;
 
+/// SparseFactor (CHOLMOD with the own sweeps, UMFPACK without iterative refinement) against a
+/// dense LLT / partial-pivoting LU of the same diagonally dominant matrix (condition number
+/// below ~10), relative to |x|, and the residual |A x - b| / |b|: round-off, measured <= 3.7e-16;
+/// 1e-12, while a wrong permutation or a skipped factor entry is an error of order 0.1.
+constexpr double kSparseFactor = 1e-12;
+
 // ---- engine: explicit forces at the predicted positions (S1a), test_explicit_forces.cpp ------
 /// One step of the rigid oscillator against its closed-form matrix and determinant (entries of
 /// order 1, a few products): measured 3.5e-18 (entries) and 1.1e-16 (det); 1e-12.
