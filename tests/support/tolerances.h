@@ -112,6 +112,12 @@ constexpr double kFixedJointReaction = 1e-9;
 /// 1e-12, while a wrong permutation or a skipped factor entry is an error of order 0.1.
 constexpr double kSparseFactor = 1e-12;
 
+/// The output columns against the same quantities recomputed in the test (closed-form link
+/// kinematics, sums over the steps), relative to 1 + |value|: round-off of a few products of
+/// order 1 (the file stores doubles); measured <= 7.4e-17; 1e-12, while a wrong column, a stale
+/// frame or an interval off by a step is an error of order 1e-3 and more.
+constexpr double kOutputRecomputed = 1e-12;
+
 // ---- engine: explicit forces at the predicted positions (S1a), test_explicit_forces.cpp ------
 /// One step of the rigid oscillator against its closed-form matrix and determinant (entries of
 /// order 1, a few products): measured 3.5e-18 (entries) and 1.1e-16 (det); 1e-12.
