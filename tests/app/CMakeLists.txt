@@ -68,3 +68,6 @@ file(GLOB rubsim_study_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/st
 add_test(NAME app_check_examples
          COMMAND rubsim check ${rubsim_example_scenarios} ${rubsim_study_files})
 set_tests_properties(app_check_examples PROPERTIES TIMEOUT 120 LABELS example)
+
+# examples/README.md's "what to look for" of every example scenario, asserted.
+rubsim_add_test(test_app_examples SOURCES test_examples.cpp LIBS rubsim_app_lib rubsim_test_support)

@@ -14,7 +14,9 @@
 #include "app/modal_command.h"
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
+#include "engine/data.h"
 #include "engine/h5_series.h"
+#include "engine/simulate.h"
 #include "rotor/modal.h"
 #include "rotor/rigs.h"
 
@@ -171,9 +173,22 @@ TEST_CASE("rotor section: bad input gives file:line:col messages", "[app][modal]
                     StartsWith("bad.yaml:3:3: rotor: unknown key 'sped'"));
 }
 
-TEST_CASE("rotor section: rubsim run simulates a rotor scenario", "[app][modal]") {
-  const Model model = parse_scenario(kJeffcott, "jeffcott.yaml");
-  CHECK(model.bodies.size() >= 1);
+TEST_CASE("rotor section: the scenario reader builds the rotor as a linear body spinning at the "
+          "section's speed, and a run of it advances", "[app][modal]") {
+  Model model = parse_scenario(kJeffcott, "jeffcott.yaml");
+  const int rotor_body = model.find_body("jeffcott");
+  REQUIRE(rotor_body >= 0);
+  const Body& b = model.bodies[static_cast<size_t>(rotor_body)];
+  const RotorScenario s = parse_rotor_scenario(kJeffcott, "jeffcott.yaml");
+  CHECK(b.kind == BodyKind::kLinear);
+  CHECK(b.nu == s.rotor.n_dofs);
+  REQUIRE(b.spins);
+  CHECK(b.spin(0.0) == Approx(1000.0 * 2.0 * kPi / 60.0));  // {unit: rpm, a: 1000}
+  model.options.t_end = 0.01;
+  Data data = make_data(model);
+  const RunSummary summary = simulate(model, data, RunOptions{});
+  CHECK(summary.steps == std::lround(0.01 / model.options.dt));
+  CHECK(data.t == Approx(0.01));
 }
 
 TEST_CASE("rubsim modal writes HDF5 and CSV with the expected groups", "[app][modal]") {

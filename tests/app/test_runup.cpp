@@ -187,7 +187,15 @@ TEST_CASE("run-up of a Jeffcott rotor through its critical speed: jumps and hyst
         return &j;
     return nullptr;
   };
-  const double omega_n = 192.418;  // `rubsim modal`: first bending mode, 30.62 Hz
+  // First bending frequency of examples/studies/jeffcott_runup.yaml from Rayleigh's estimate:
+  // a steel shaft (E 2.1e11 Pa, rho 7850 kg/m^3, d 12 mm, L 0.5 m) pinned at both ends with the
+  // 2 kg disk at mid-span, k = 48 E I / L^3, effective mass m_d + 17/35 m_shaft: 192.5 rad/s.
+  const double E = 2.1e11, rho = 7850.0, d_shaft = 0.012, L_shaft = 0.5, m_disk = 2.0;
+  const double I_area = M_PI * std::pow(d_shaft, 4) / 64.0;
+  const double m_shaft = rho * M_PI * d_shaft * d_shaft / 4.0 * L_shaft;
+  const double omega_n = std::sqrt(48.0 * E * I_area / std::pow(L_shaft, 3) /
+                                   (m_disk + 17.0 / 35.0 * m_shaft));
+  REQUIRE(omega_n == Approx(192.5).margin(0.1));
   const RubJump* up_on = find(a.up, true);
   const RubJump* up_off = nullptr;
   for (const RubJump& j : a.up.jumps)

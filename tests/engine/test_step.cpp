@@ -208,9 +208,10 @@ TEST_CASE("Gauss-Seidel and Jacobi agree at tight tolerance", "[engine][prox]") 
   CHECK((dg.u - dj.u).cwiseAbs().maxCoeff() <= tol::kStepSolverAgreement * (1.0 + dg.u.cwiseAbs().maxCoeff()));
 }
 
-TEST_CASE("the three integrators converge to the same solution as dt shrinks", "[engine][order]") {
-  // Pendulum (bilateral constraint) with a floor contact it rests on after 0.5 s: persistent
-  // contact and joint, no impact. Error at T against a fine theta = 0.5 reference.
+TEST_CASE("the three integrators converge to the same pendulum solution as dt shrinks, at first "
+          "order or better", "[engine][order]") {
+  // Pendulum on a revolute joint (a bilateral constraint, no contact) swinging for 0.5 s from
+  // 1.2 rad. Error of (phi, omega) at 0.5 s against a fine theta = 0.5 reference.
   auto final_state = [](IntegratorKind integrator, double dt) {
     Options o;
     o.dt = dt;

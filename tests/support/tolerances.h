@@ -209,6 +209,22 @@ constexpr double kFreeBodyEnergy = 1e-3;
 /// the last sliding step: v dt / t_roll).
 constexpr double kRollingSpeed = 1e-3;
 
+// ---- examples (tests/app/test_examples.cpp): examples/README.md's figures -------------------
+/// pendulum.yaml's period (mean of the upward zero crossings over 5 s, rows every 10 ms,
+/// interpolated) against the physical pendulum's series to phi0^4 at phi0: the series' remainder
+/// (4e-6) and the theta scheme's (omega dt)^2 / 12 (1e-6) are small; the viscous joint lowers the
+/// amplitude by 2.5 % over the 5 s, which shortens the mean period by ~phi0 dphi / 8 = 4e-4;
+/// measured 2.4e-4; 1e-3.
+constexpr double kExamplePendulumPeriod = 1e-3;
+/// spinning_top.yaml's mean precession rate over 1.5 s against the slow-precession estimate
+/// m g L / (I_z omega): the next order of the fast-top expansion is I_1 m g L / (I_z omega)^2
+/// ~ 3 % (I_1 about the tip); measured 2.7 % (2.100 against 2.044 rad/s); 5 %.
+constexpr double kExamplePrecession = 0.05;
+/// chain_of_balls.yaml: the balls' final speeds against Newton's cradle (1 m/s for the last, 0
+/// for the others) [m/s]: the impacts happen one after the other (1 mm gaps), and an elastic
+/// impact of two equal masses exchanges their velocities exactly: measured 0; 1e-9.
+constexpr double kExampleCradle = 1e-9;
+
 // ---- rotor -------------------------------------------------------------------------------------
 /// Symmetry of M, K, D and skew symmetry of G, K_c, N_B, relative to the Frobenius norm: exact by
 /// construction (measured 0); 1e-14 allows a few ulps if the assembly order changes.
