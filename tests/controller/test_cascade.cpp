@@ -21,6 +21,7 @@
 #include "engine/simulate.h"
 #include "engine/step.h"
 #include "tests/controller/bearing_plant.h"
+#include "tests/controller/tolerances.h"
 #include "tests/controller/tracking.h"
 #include "tests/support/malloc_counter.h"
 
@@ -77,8 +78,9 @@ TEST_CASE("tracking of a 50 Hz circle of 0.4 mm: FL equal on both actuators, PID
               fl.amplitude(1) * 1e3);
   // Comparable amplitudes (the test's J has columns of about unit length).
   CHECK(fl.amplitude(0) == Approx(fl.amplitude(1)).epsilon(0.1));
-  // [T Fig. 2.17]: the FL error is almost equal at both actuators ...
-  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(0.5));
+  // [T Fig. 2.17]: the FL error is almost equal at both actuators (a figure, no number): the
+  // rms ratio within tol::kEqualOnBothActuators of 1 (regression value: measured 0.906) ...
+  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(tol::kEqualOnBothActuators));
   // ... and far below the PID's; [T Fig. 2.13]: the PID does not match the target on actuator 61.
   CHECK(fl.rms.maxCoeff() < 0.5 * pid.rms.minCoeff());
   CHECK(pid.rms(1) > 2.0 * pid.rms(0));
@@ -421,8 +423,9 @@ TEST_CASE("tracking of a 50 Hz circle of 0.4 mm on the rig's linkage [T 2.6.1]",
               fl.amplitude(1) * 1e3);
   // [T Fig. 2.17]: FL tracks both actuators with nearly equal error, here within 5 % of the radius
   // (the plant is the five-body linkage with the magnetic actuators; the controller's model is its
-  // linearisation (AB11) and the current map its (AB6) fit: plant and model differ).
-  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(0.5));
+  // linearisation (AB11) and the current map its (AB6) fit: plant and model differ); the rms
+  // ratio within tol::kEqualOnBothActuators of 1 (regression value: measured 0.882).
+  CHECK(fl.rms(0) / fl.rms(1) == Approx(1.0).margin(tol::kEqualOnBothActuators));
   CHECK(fl.peak.maxCoeff() < 0.05 * test::kCircleRadius);
   // The PID of [T Table 2.3] is unequal on the two actuators ([T Fig. 2.13]: worse on 61; on this
   // linkage, where 61 carries the ring and has twice the gains, worse on 60 — docs/validation.md).
@@ -432,7 +435,7 @@ TEST_CASE("tracking of a 50 Hz circle of 0.4 mm on the rig's linkage [T 2.6.1]",
   // feedforward (C8a) the error is cut by more than half, stays nearly equal on both actuators and
   // is below the PID's worst ([T Figs. 2.14, 2.18]: a significant improvement over the PID).
   CHECK(ff_d.rms.maxCoeff() < 0.5 * fl_d.rms.minCoeff());
-  CHECK(ff_d.rms(0) / ff_d.rms(1) == Approx(1.0).margin(0.5));
+  CHECK(ff_d.rms(0) / ff_d.rms(1) == Approx(1.0).margin(tol::kEqualOnBothActuators));  // 1.074
   CHECK(ff_d.rms.maxCoeff() < 0.7 * pid_d.rms.maxCoeff());
   // Without the disturbance (C8a) changes the tracking by little (the estimate sees the inertia
   // the model already cancels), and every run stays below the current limit.

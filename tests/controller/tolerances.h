@@ -14,5 +14,10 @@ constexpr double kSampledPoles = 10.0;
 /// The engine's sampled loop (linear body, trapezoidal rule, dt = T_c / 10) against the exact
 /// discrete recursion, relative to the initial offset: measured 2.9e-7 over 150 samples; 3e-6.
 constexpr double kEngineRecursion = 3e-6;
+/// "Nearly equal error on both actuators" of feedback linearisation [T Fig. 2.17] (a figure, no
+/// number), as |rms_60 / rms_61 - 1|: a regression bound around the measured ratios 0.906 (test
+/// bearing), 0.882 (the rig's linkage) and 1.074 (rig, (C8a), 50 N disturbance); 0.15, well
+/// apart from the PID's ratio of 7.0 that [T Fig. 2.13] calls unequal.
+constexpr double kEqualOnBothActuators = 0.15;
 
 }  // namespace rubsim::tol

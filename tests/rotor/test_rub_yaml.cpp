@@ -477,13 +477,15 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
   CHECK(points.mean_force == Approx(spin.mean_force).epsilon(1e-3));
 }
 
-TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
+TEST_CASE("rub yaml: the 40 mm controlled example at 2233 rpm ends in synchronous full annular "
+          "rub, above [T 4.1.1]'s 20-120 N (a known deviation; regression values)",
           "[rotor][rub][yaml][controlled]") {
   // examples/rig40_2233rpm_controlled.yaml (1.6 s): the cascade on the orbit's 1x component
-  // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s. [T 4.1.1]:
-  // synchronous full annular rub, deflection below 0.16 mm. As it is (exciter phase 0) and at
-  // 1.0 and 3.0 rad, two of the six phases where the earlier loop (-10 / -600 1/s) ended in
-  // partial rub (docs/validation.md).
+  // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s, as it is
+  // (exciter phase 0) and at 1.0 and 3.0 rad. [T 4.1.1]: synchronous full annular rub at
+  // "between 20 N and 120 N". The rub state is [T]'s; the force is not (docs/validation.md):
+  // the bounds below are regression values around today's figures, not [T]'s, and the last
+  // check fails if the model ever reaches [T]'s band, so that a change either way is seen.
   const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
   for (const std::string phase : {"0", "1.0", "3.0"}) {
     INFO("exciter phase " << phase << " rad");
@@ -503,12 +505,14 @@ TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular
     for (const rotor::RevolutionStats& r : c.revolutions)
       if (r.state == rotor::RubState::kFullAnnularRub) ++full;
     INFO("revolutions " << c.revolutions.size() << ", full annular rub " << full);
-    CHECK(full >= 16);  // 18, 19, 20
+    CHECK(full >= 16);  // regression: measured 18, 19, 20 of the revolutions
     const rotor::RevolutionStats& last = c.revolutions.back();
-    CHECK(last.state == rotor::RubState::kFullAnnularRub);
+    CHECK(last.state == rotor::RubState::kFullAnnularRub);  // [T 4.1.1]'s state
     CHECK(last.contact_fraction == 1.0);
     CHECK(last.whirl_ratio == Approx(1.0).margin(0.05));
-    CHECK(last.peak_force < 400.0);  // 295, 347, 304 N (the twin's last revolution: 463 N)
+    // regression: measured 295, 347, 304 N (the uncontrolled twin's last revolution: 463 N)
+    CHECK(last.peak_force < 400.0);
+    CHECK(last.peak_force > 120.0);  // known deviation: above [T 4.1.1]'s 20-120 N
     const auto& cascade =
         dynamic_cast<const control::CascadeController&>(*model.controllers[0].controller);
     const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
