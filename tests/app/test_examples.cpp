@@ -130,7 +130,7 @@ TEST_CASE("examples: slider_crank.yaml's loop stays closed", "[app][examples][ph
   CHECK(std::abs(rows.back().q(crank.q_offset + 2)) > 10.0);  // the crank turned round
 }
 
-TEST_CASE("examples: sliding_sphere.yaml rolls at 5/7 v0 from t = 2 |v0| / (7 mu g); the backspin "
+TEST_CASE("examples: sliding_sphere.yaml rolls at 5/7 v0 from t = 2 |v0| / (7 mu g), the backspin "
           "ball rolls back at -3/14 m/s", "[app][examples][physics]") {
   Model model;
   const std::vector<Row> rows = run_example("sliding_sphere.yaml", model);

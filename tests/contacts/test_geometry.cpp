@@ -128,7 +128,7 @@ TEST_CASE("geometry (K2): coincident centres take the default direction, project
 }
 
 TEST_CASE("geometry (K4): sphere-sphere gap, normal and points against the closed form and the "
-          "gap's gradient; coincident centres take the default normal", "[contacts][geometry]") {
+          "gap's gradient, coincident centres take the default normal", "[contacts][geometry]") {
   std::mt19937 rng(14);
   for (int s = 0; s < kSamples; ++s) {
     const Vec c1 = random_vector(rng, 1.0), c2 = random_vector(rng, 1.0);

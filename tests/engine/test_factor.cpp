@@ -130,7 +130,7 @@ TEST_CASE("SparseFactor: an indefinite matrix (CHOLMOD) and a singular one (UMFP
 }
 
 TEST_CASE("(S3): a speed ramp refactorises Mhat at the trigger and switches from CHOLMOD to "
-          "UMFPACK; every factor solves as a dense Mhat at its speed", "[engine][factor]") {
+          "UMFPACK, every factor solves as a dense Mhat at its speed", "[engine][factor]") {
   // A 4-DOF rotor-like linear body: two planes of a disk on springs, gyroscopic coupling
   // G = g [[0, 1], [-1, 0]] in each pair; spin 0 until 0.1 s, then a ramp to 20 rad/s at 0.9 s.
   const int n = 4;

@@ -97,7 +97,7 @@ Shape shape(double L, double xi) {
 
 }  // namespace
 
-TEST_CASE("beam element: M, K, D_R symmetric; G, K_c, N_B skew", "[rotor][element]") {
+TEST_CASE("beam element: M, K, D_R symmetric, G, K_c, N_B skew", "[rotor][element]") {
   for (double L : {0.01, 0.1, 0.7}) {
     const BeamElementProperties p = hollow_steel(L);
     CHECK(rel_asym(rr::mass_e(p)) <= tol::kRotorElementSymmetry);

@@ -306,7 +306,7 @@ TEST_CASE("rub scenarios: the rig's force elements name their frames, so the ste
   CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
 }
 
-TEST_CASE("rub yaml: the active bearing's keys reach the cascade; bad values name the key",
+TEST_CASE("rub yaml: the active bearing's keys reach the cascade, bad values name the key",
           "[rotor][rub][yaml][errors]") {
   const std::string good = R"(options: {dt: 2.0e-5, t_end: 0.01}
 rub_scenario:
@@ -478,7 +478,7 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
 }
 
 TEST_CASE("rub yaml: the 40 mm controlled example at 2233 rpm ends in synchronous full annular "
-          "rub, above [T 4.1.1]'s 20-120 N (a known deviation; regression values)",
+          "rub, above [T 4.1.1]'s 20-120 N (a known deviation), regression values",
           "[rotor][rub][yaml][controlled]") {
   // examples/rig40_2233rpm_controlled.yaml (1.6 s): the cascade on the orbit's 1x component
   // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s, as it is
@@ -519,6 +519,41 @@ TEST_CASE("rub yaml: the 40 mm controlled example at 2233 rpm ends in synchronou
     CHECK(cascade.options().contact_gains);
     CHECK(st.trajectory.activations == 1);
   }
+}
+
+TEST_CASE("rub yaml: the controlled 11 Hz pulse locks into rolling backward whirl, not [T 2.6.2]'s "
+          "synchronous full annular rub under 40 N (a known deviation)",
+          "[rotor][rub][yaml][controlled]") {
+  // examples/rig12_11Hz_pulse_controlled.yaml (1.6 s). [T 2.6.2, Figs. 2.23, 2.24]: controlled,
+  // "synchronous full annular rub", "under 40 N - after the first impact". rubsim
+  // (docs/validation.md): within 30 ms of the first impact the rotor rolls on the light linkage
+  // ring, r_w = -R / delta_0 (rolling without slip), at 16.0 kN mean in the last revolution. The
+  // checks fail if the model ever reaches [T]'s regime or force, or leaves today's figures.
+  const std::string path = kExamples + "rig12_11Hz_pulse_controlled.yaml";
+  const Model model = parse_scenario(slurp(path), path);
+  RunRubAnalysis rub(model);
+  REQUIRE(rub.active());
+  Data data = make_data(model);
+  RunOptions run;
+  run.observer = rub.observer();
+  simulate(model, data, run);
+  rub.finish("");
+  const rotor::RubClassification& c = rub.classification();
+  REQUIRE(!c.revolutions.empty());
+  const rotor::RevolutionStats& last = c.revolutions.back();
+  CAPTURE(last.whirl_ratio, last.mean_force, last.peak_force);
+  // Rolling: the whirl ratio of a disk rolling in the ring, -R / delta_0 (measured -133).
+  int rub_contact = -1;
+  for (size_t k = 0; k < model.contacts.size(); ++k)
+    if (model.contacts[k].name == "rub") rub_contact = static_cast<int>(k);
+  REQUIRE(rub_contact >= 0);
+  const Contact& contact = model.contacts[static_cast<size_t>(rub_contact)];
+  const double rolling = -contact.radius1 / (contact.radius2 - contact.radius1);
+  CHECK(last.state == rotor::RubState::kBackwardWhirl);  // [T]: full annular rub
+  CHECK(last.whirl_ratio == Approx(rolling).epsilon(0.05));
+  CHECK(last.mean_force > 40.0);  // [T]: under 40 N
+  // regression: measured 16.0 kN mean (18.1 kN peak) in the last revolution, r_w -132.8
+  CHECK(last.mean_force == Approx(16.0e3).epsilon(0.25));
 }
 
 TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [T 4.1.1]'s force",
