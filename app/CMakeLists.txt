@@ -4,7 +4,7 @@
 # rubsim_app_lib is installed as rubsim::scenario (the scenario reader for C++ and Python users).
 rubsim_add_library(rubsim_app_lib EXPORT scenario HEADERS app
   SOURCES scenario.cpp rotor_scenario.cpp modal_command.cpp rub_analysis.cpp sweep.cpp
-          interrupt.cpp
+          interrupt.cpp measurement.cpp
   PUBLIC rubsim_engine rubsim_rotor_kernels rubsim_rotor
   PRIVATE_HEADERS app/scenario_yaml.h
   PRIVATE yaml-cpp rubsim::hdf5)
@@ -14,7 +14,8 @@ rubsim_add_library(rubsim_app_lib EXPORT scenario HEADERS app
 find_package(MPI COMPONENTS C QUIET)
 find_package(Threads REQUIRED)
 
-add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp animate_command.cpp)
+add_executable(rubsim main.cpp sweep_command.cpp script_commands.cpp measured_command.cpp
+               animate_command.cpp)
 target_link_libraries(rubsim PRIVATE rubsim_app_lib CLI11::CLI11 Threads::Threads rubsim_flags)
 # `rubsim plot` / `rubsim compare` run the scripts of the source tree (app/script_commands.h).
 target_compile_definitions(rubsim PRIVATE RUBSIM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -20,9 +20,7 @@ std::vector<std::string> rotor_phase_labels() {
           "contact [-]"};
 }
 
-std::vector<ObserverSeries> RubStateObserver::series(const Model& model) const {
-  RubRecipe recipe;
-  if (!find_rub_recipe(model, recipe)) return {};
+std::vector<ObserverSeries> rub_state_series(double delta0) {
   std::vector<std::string> names;
   for (int k = 0; k < kRubStateCount; ++k) names.push_back(to_string(static_cast<RubState>(k)));
   ObserverSeries phase{"observers/rotor_phase",
@@ -35,9 +33,22 @@ std::vector<ObserverSeries> RubStateObserver::series(const Model& model) const {
                        "rub state per revolution (rotor/rub_state.h RS1-RS10): state codes in "
                        "`State Names`",
                        rub_state_labels(),
-                       {{"clearance [m]", recipe.delta0}},
+                       {{"clearance [m]", delta0}},
                        {{"State Names", names}}};
   return {std::move(state), std::move(phase)};
+}
+
+std::array<double, 9> rub_state_row(const RevolutionStats& r) {
+  return {r.t_begin,          r.t_end,           static_cast<double>(r.state),
+          r.contact_fraction, static_cast<double>(r.impacts),
+          r.whirl_ratio,      r.peak_force,      r.mean_force,
+          r.max_radius};
+}
+
+std::vector<ObserverSeries> RubStateObserver::series(const Model& model) const {
+  RubRecipe recipe;
+  if (!find_rub_recipe(model, recipe)) return {};
+  return rub_state_series(recipe.delta0);
 }
 
 std::unique_ptr<ObserverState> RubStateObserver::make_state(const Model& model) const {
@@ -66,12 +77,8 @@ void RubStateObserver::observe(const Model& model, const Data& data, ObserverSta
   // (RS4) the revolutions closed by this sample (series 0), then the sample's phase (series 1).
   const std::vector<RevolutionStats>& revolutions = s.classifier->revolutions();
   for (; s.revolutions_written < revolutions.size(); ++s.revolutions_written) {
-    const RevolutionStats& r = revolutions[s.revolutions_written];
-    const double row[9] = {r.t_begin,          r.t_end,           static_cast<double>(r.state),
-                           r.contact_fraction, static_cast<double>(r.impacts),
-                           r.whirl_ratio,      r.peak_force,      r.mean_force,
-                           r.max_radius};
-    rows.append(0, row, 9);
+    const std::array<double, 9> row = rub_state_row(revolutions[s.revolutions_written]);
+    rows.append(0, row.data(), 9);
   }
   const double row[8] = {sample.t,
                          sample.x,

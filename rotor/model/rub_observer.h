@@ -9,6 +9,7 @@
 // series, no state) to a model without a rub contact. Its memory does not grow with the run.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,15 @@ class RubStateObserver final : public Observer {
 /// Column labels (after "time") of observers/rub_state and observers/rotor_phase.
 std::vector<std::string> rub_state_labels();
 std::vector<std::string> rotor_phase_labels();
+
+/// (O1) the observer's two series for the clearance delta0 [m]: observers/rub_state (group
+/// attributes `clearance [m]`, `State Names`), then observers/rotor_phase. `rubsim measured
+/// --rubstate` writes a measured record's classification into the same series.
+std::vector<ObserverSeries> rub_state_series(double delta0);
+
+/// One observers/rub_state row: t_begin [s], t_end [s], state, contact fraction, impacts, whirl
+/// ratio, peak force [N], mean force [N], max orbit radius [m].
+std::array<double, 9> rub_state_row(const RevolutionStats& revolution);
 
 /// The state of the model's rub-state observer in `data`; nullptr if the model has none or it
 /// does not apply.

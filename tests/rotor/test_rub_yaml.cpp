@@ -307,7 +307,7 @@ TEST_CASE("rub scenarios: the rig's force elements name their frames, so the ste
   CHECK((a.u - b.u).lpNorm<Eigen::Infinity>() == 0.0);
 }
 
-TEST_CASE("rub yaml: the active bearing's keys reach the cascade; bad values name the key",
+TEST_CASE("rub yaml: the active bearing's keys reach the cascade, bad values name the key",
           "[rotor][rub][yaml][errors]") {
   const std::string good = R"(options: {dt: 2.0e-5, t_end: 0.01}
 rub_scenario:
@@ -475,13 +475,15 @@ TEST_CASE("rub yaml: the controlled 500 rpm rub under [T]'s contact model settle
   CHECK(points.mean_force == Approx(spin.mean_force).epsilon(1e-3));
 }
 
-TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular rub [T 4.1.1]",
+TEST_CASE("rub yaml: the 40 mm controlled example at 2233 rpm ends in synchronous full annular "
+          "rub, above [T 4.1.1]'s 20-120 N (a known deviation), regression values",
           "[rotor][rub][yaml][controlled]") {
   // examples/rig40_2233rpm_controlled.yaml (1.6 s): the cascade on the orbit's 1x component
-  // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s. [T 4.1.1]:
-  // synchronous full annular rub, deflection below 0.16 mm. As it is (exciter phase 0) and at
-  // 1.0 and 3.0 rad, two of the six phases where the earlier loop (-10 / -600 1/s) ended in
-  // partial rub (docs/validation.md).
+  // (C26) with the compliant contact loop (C9a), real poles -10 and -1000 1/s, as it is
+  // (exciter phase 0) and at 1.0 and 3.0 rad. [T 4.1.1]: synchronous full annular rub at
+  // "between 20 N and 120 N". The rub state is [T]'s; the force is not (docs/validation.md):
+  // the bounds below are regression values around today's figures, not [T]'s, and the last
+  // check fails if the model ever reaches [T]'s band, so that a change either way is seen.
   const std::string path = kExamples + "rig40_2233rpm_controlled.yaml";
   for (const std::string phase : {"0", "1.0", "3.0"}) {
     INFO("exciter phase " << phase << " rad");
@@ -497,18 +499,55 @@ TEST_CASE("rub yaml: the 40 mm controlled example holds synchronous full annular
     for (const rotor::RevolutionStats& r : c.revolutions)
       if (r.state == rotor::RubState::kFullAnnularRub) ++full;
     INFO("revolutions " << c.revolutions.size() << ", full annular rub " << full);
-    CHECK(full >= 16);  // 18, 19, 20
+    CHECK(full >= 16);  // regression: measured 18, 19, 20 of the revolutions
     const rotor::RevolutionStats& last = c.revolutions.back();
-    CHECK(last.state == rotor::RubState::kFullAnnularRub);
+    CHECK(last.state == rotor::RubState::kFullAnnularRub);  // [T 4.1.1]'s state
     CHECK(last.contact_fraction == 1.0);
     CHECK(last.whirl_ratio == Approx(1.0).margin(0.05));
-    CHECK(last.peak_force < 400.0);  // 295, 347, 304 N (the twin's last revolution: 463 N)
+    // regression: measured 295, 347, 304 N (the uncontrolled twin's last revolution: 463 N)
+    CHECK(last.peak_force < 400.0);
+    CHECK(last.peak_force > 120.0);  // known deviation: above [T 4.1.1]'s 20-120 N
     const auto& cascade =
         dynamic_cast<const control::CascadeController&>(*model.controllers[0].controller);
     const auto& st = static_cast<const control::CascadeState&>(*data.controllers[0].state);
     CHECK(cascade.options().contact_gains);
     CHECK(st.trajectory.activations == 1);
   }
+}
+
+TEST_CASE("rub yaml: the controlled 11 Hz pulse locks into rolling backward whirl, not [T 2.6.2]'s "
+          "synchronous full annular rub under 40 N (a known deviation)",
+          "[rotor][rub][yaml][controlled]") {
+  // examples/rig12_11Hz_pulse_controlled.yaml (1.6 s). [T 2.6.2, Figs. 2.23, 2.24]: controlled,
+  // "synchronous full annular rub", "under 40 N - after the first impact". rubsim
+  // (docs/validation.md): within 30 ms of the first impact the rotor rolls on the light linkage
+  // ring, r_w = -R / delta_0 (rolling without slip), at 16.0 kN mean in the last revolution. The
+  // checks fail if the model ever reaches [T]'s regime or force, or leaves today's figures.
+  const std::string path = kExamples + "rig12_11Hz_pulse_controlled.yaml";
+  const Model model = parse_scenario(slurp(path), path);
+  RunRubAnalysis rub(model);
+  REQUIRE(rub.active());
+  Data data = make_data(model);
+  RunOptions run;
+  run.observer = rub.observer();
+  simulate(model, data, run);
+  rub.finish("");
+  const rotor::RubClassification& c = rub.classification();
+  REQUIRE(!c.revolutions.empty());
+  const rotor::RevolutionStats& last = c.revolutions.back();
+  CAPTURE(last.whirl_ratio, last.mean_force, last.peak_force);
+  // Rolling: the whirl ratio of a disk rolling in the ring, -R / delta_0 (measured -133).
+  int rub_contact = -1;
+  for (size_t k = 0; k < model.contacts.size(); ++k)
+    if (model.contacts[k].name == "rub") rub_contact = static_cast<int>(k);
+  REQUIRE(rub_contact >= 0);
+  const Contact& contact = model.contacts[static_cast<size_t>(rub_contact)];
+  const double rolling = -contact.radius1 / (contact.radius2 - contact.radius1);
+  CHECK(last.state == rotor::RubState::kBackwardWhirl);  // [T]: full annular rub
+  CHECK(last.whirl_ratio == Approx(rolling).epsilon(0.05));
+  CHECK(last.mean_force > 40.0);  // [T]: under 40 N
+  // regression: measured 16.0 kN mean (18.1 kN peak) in the last revolution, r_w -132.8
+  CHECK(last.mean_force == Approx(16.0e3).epsilon(0.25));
 }
 
 TEST_CASE("rub yaml: at the model's 3x-critical speed the 40 mm rig is held at [T 4.1.1]'s force",

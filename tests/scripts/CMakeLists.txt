@@ -76,6 +76,22 @@ add_test(NAME scripts_fuzz_sweeps
                  --work ${scripts_out}/fuzz_sweeps ${rubsim_sweep_files})
 set_tests_properties(scripts_fuzz_sweeps PROPERTIES TIMEOUT 600 LABELS scripts)
 
+# Measured records (issue 19, docs/measurement-format.md): a measured-style record of the short
+# 12 mm rub run (fixture scripts_rub) through `rubsim measured`, compare.py --map and plot.py
+# --overlay --map; signals.py against computations written out in the test; and the worked
+# example of examples/measured (its stand-in record made by make_standin.py, then the workflow).
+add_test(NAME scripts_measured
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_measured.py
+                 $<TARGET_FILE:rubsim> ${PROJECT_SOURCE_DIR}/scripts
+                 ${PROJECT_SOURCE_DIR}/examples/measured ${scripts_out}/rub_u.h5
+                 ${scripts_out}/measured)
+set_tests_properties(scripts_measured PROPERTIES
+                     FIXTURES_REQUIRED scripts_rub TIMEOUT 600 LABELS scripts)
+add_test(NAME example_measured
+         COMMAND ${PROJECT_SOURCE_DIR}/examples/measured/run_example $<TARGET_FILE:rubsim>
+                 ${scripts_out}/example_measured)
+set_tests_properties(example_measured PROPERTIES TIMEOUT 600 LABELS "example;scripts")
+
 # The layer order (docs/decisions/0008-layers.md): the tree follows it, and a deliberate
 # violation in a scratch copy is reported.
 add_test(NAME scripts_layers
@@ -90,8 +106,9 @@ add_test(NAME scripts_user_guide_code
 set_tests_properties(scripts_user_guide_code PROPERTIES TIMEOUT 60 LABELS scripts)
 
 # Animation (issue 26): `rubsim animate` on the short rub run (Craig-Bampton rotor, mounted ring),
-# a short run of the hammer catch on the active auxiliary bearing (full FE rotor, the linkage; to
-# 0.05 s, before the impact) and the disk in a ring; the XDMF resolved with xml.etree + h5py
+# a short run of the hammer catch on the active auxiliary bearing (full FE rotor, the linkage, the
+# sensors and actuators; to 0.05 s, before the impact), the controlled rub run (the linkage
+# moving), a short Hunt-Crossley run and the disk in a ring; the XDMF resolved with xml.etree + h5py
 # (scripts_animate), read and rendered by ParaView (scripts_animate_paraview), orbit movies
 # counted frame by frame (scripts_movie). The last two are skipped (exit 77, a SKIPPED line)
 # where the optional paraview / ffmpeg packages of scripts/setup are missing.
@@ -100,13 +117,20 @@ add_test(NAME scripts_run_hammer_controlled
                  -o ${scripts_out}/hammer_c.h5 --t-end 0.05 --quiet)
 set_tests_properties(scripts_run_hammer_controlled PROPERTIES
                      FIXTURES_SETUP scripts_hammer TIMEOUT 120 LABELS scripts)
+# The Hunt-Crossley rub contact (a force element), short: the rotor in the ring from 4 ms.
+add_test(NAME scripts_run_hunt_crossley
+         COMMAND rubsim run ${CMAKE_CURRENT_SOURCE_DIR}/rig12_hammer_hunt_crossley.yaml
+                 -o ${scripts_out}/hc.h5 --t-end 0.03 --quiet)
+set_tests_properties(scripts_run_hunt_crossley PROPERTIES
+                     FIXTURES_SETUP scripts_hunt_crossley TIMEOUT 120 LABELS scripts)
 add_test(NAME scripts_animate
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate.py $<TARGET_FILE:rubsim>
-                 ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5 ${scripts_out}/ring.h5
-                 ${scripts_out}/rig12_modal.h5 ${scripts_out}/animate)
+                 ${scripts_out}/rub_u.h5 ${scripts_out}/rub_c.h5 ${scripts_out}/hammer_c.h5
+                 ${scripts_out}/hc.h5 ${scripts_out}/ring.h5 ${scripts_out}/rig12_modal.h5
+                 ${scripts_out}/animate)
 set_tests_properties(scripts_animate PROPERTIES
-                     FIXTURES_REQUIRED "scripts_ring;scripts_rub;scripts_hammer" TIMEOUT 300
-                     LABELS scripts)
+                     FIXTURES_REQUIRED "scripts_ring;scripts_rub;scripts_hammer;scripts_hunt_crossley"
+                     TIMEOUT 300 LABELS scripts)
 add_test(NAME scripts_animate_paraview
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_animate_paraview.py
                  $<TARGET_FILE:rubsim> ${scripts_out}/rub_u.h5 ${scripts_out}/hammer_c.h5
