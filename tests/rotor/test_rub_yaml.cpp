@@ -525,14 +525,10 @@ TEST_CASE("rub yaml: the controlled 11 Hz pulse locks into rolling backward whir
   // checks fail if the model ever reaches [T]'s regime or force, or leaves today's figures.
   const std::string path = kExamples + "rig12_11Hz_pulse_controlled.yaml";
   const Model model = parse_scenario(slurp(path), path);
-  RunRubAnalysis rub(model);
-  REQUIRE(rub.active());
   Data data = make_data(model);
-  RunOptions run;
-  run.observer = rub.observer();
-  simulate(model, data, run);
-  rub.finish("");
-  const rotor::RubClassification& c = rub.classification();
+  REQUIRE(rotor::find_rub_state(model, data) != nullptr);
+  simulate(model, data, RunOptions{});
+  const rotor::RubClassification c = rotor::find_rub_state(model, data)->classifier->result();
   REQUIRE(!c.revolutions.empty());
   const rotor::RevolutionStats& last = c.revolutions.back();
   CAPTURE(last.whirl_ratio, last.mean_force, last.peak_force);
