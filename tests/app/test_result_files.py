@@ -166,7 +166,7 @@ def wait_rows(proc, path, rows, timeout=240.0):
         n = rub_rows(path)
         if n is not None and (not seen or n != seen[-1]):
             seen.append(n)
-        if n is not None and n >= rows:
+        if n is not None and n >= rows and len(seen) >= 2:  # grown while we watched
             break
         time.sleep(0.2)
     return seen
@@ -207,7 +207,7 @@ def test_sigint(sig=signal.SIGINT, code=130):
         return
     t_last, _ = check_closed_file(path, swmr=False)  # plain h5py: no h5clear needed
     if m:
-        check(abs(float(m.group(3)) - t_last) < 1e-9 and float(m.group(1)) >= t_last,
+        check(abs(float(m.group(3)) - t_last) < 1e-9 and float(m.group(1)) >= t_last - 1e-9,
               "the message's times match the file (%s s, %s s; last row %.6f s)"
               % (m.group(1), m.group(3), t_last))
     check("rub state:" in out, "the summary so far is printed with the rub state")
@@ -253,14 +253,14 @@ def test_sweep():
     sweep = os.path.join(OUT, "interrupt.sweep.yaml")
     with open(sweep, "w") as f:
         f.write("base: %s\nparameters:\n  - name: t_end\n    unit: s\n"
-                "    values: [0.3, 0.6, 0.6, 0.6]\n    path: options.t_end\n" % os.path.abspath(UNCONTROLLED))
+                "    values: [0.3, 1.6, 1.6, 1.6]\n    path: options.t_end\n" % os.path.abspath(UNCONTROLLED))
     p = subprocess.Popen([RUBSIM, "sweep", sweep, "-o", folder, "-j", "1"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     first = os.path.join(folder, "cases", "case_0000.done")
     t0 = time.time()
     while not os.path.exists(first) and p.poll() is None and time.time() - t0 < 240:
         time.sleep(0.05)
-    time.sleep(0.3)  # case 1 is running
+    time.sleep(0.05)  # case 1 is running (it takes seconds)
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=120)
     check(p.returncode == 130, "sweep: SIGINT exits 130 (%s; %s)" % (p.returncode, err.strip()[-200:]))
