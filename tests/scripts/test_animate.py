@@ -244,7 +244,8 @@ for j in (0, len(C.times) // 2, len(C.times) - 1):
         e = np.zeros(3)
         e[axis] = 1.0
         worst_seg = max(worst_seg, float(np.max(np.abs(pts[1] - pts[0] - L * e))))
-        worst_val = max(worst_val, abs(attrs["measured"][0] - sens[k, sens_labels.index(name)]))
+        column = next(c for c, x in enumerate(sens_labels) if x.startswith(name + " ["))
+        worst_val = max(worst_val, abs(attrs["measured"][0] - sens[k, column]))
         if name.startswith("sensors/rotor") or name == "sensors/shaft speed":
             i = int(np.argmin(np.abs(z_nodes - pts[0, 2])))
             expected = np.array([100.0 * q[5 * i], 100.0 * q[5 * i + 1], z_nodes[i]])
@@ -338,7 +339,7 @@ ring_h, _ = series(hc, "objects/ring")
 lk, lk_labels = series(hc, "links/rub")
 col = {c: [i for i, x in enumerate(lk_labels) if x.startswith(c)][0]
        for c in ("g_N", "delta'", "F_N", "|F_T|", "closed")}
-nq_h = sum(1 for x in rot_h_labels if x.startswith("q["))
+nq_h = sum(1 for x in rot_h_labels if re.match(r"node\d+ (u_x|u_y|beta_x|beta_y|theta_z) \[", x))
 worst_pt, worst_gap, worst_f, worst_attr = 0.0, 0.0, 0.0, 0.0
 closed_steps, peak, checked = 0, 0.0, 0
 for j in range(len(H.times)):
