@@ -114,6 +114,8 @@ ModalResult analyse_modal(const RotorScenario& scenario, const ModalSettings& se
   options.n_modes = settings.modes;
   out.campbell = rotor::campbell(r, speeds, options);
   out.critical = rotor::critical_speeds(out.campbell, 1.0);
+  out.notes = out.campbell.notes;
+  out.warnings = out.campbell.warnings;
   for (std::size_t j = 0; j < out.campbell.tracks.size(); ++j) {
     const rotor::CampbellTrack& t = out.campbell.tracks[j];
     out.track_labels.push_back(std::to_string(j + 1) +
@@ -166,6 +168,16 @@ void print_modal(std::ostream& out, const RotorScenario& scenario, const ModalRe
                   k.Omega / kRadPerRpm, hz(k.Omega), k.Omega);
     out << line;
   }
+  if (c.omega_ref > 0.0) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "\n(shift-invert about the lowest elastic standing frequency %.4f Hz; %zu speeds "
+                  "added to follow the tracks)\n",
+                  hz(c.omega_ref), c.refined.size());
+    out << line;
+  }
+  for (const std::string& n : result.notes) out << "note: " << n << "\n";
+  for (const std::string& w : result.warnings) out << "warning: " << w << "\n";
 }
 
 std::string campbell_csv_path(const std::string& h5_path) {

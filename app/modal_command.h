@@ -4,7 +4,8 @@
 //     torsion (rigid-body modes at 0 Hz included and marked);
 //   - Campbell diagram (A3-A5) over speeds A..B rpm in N points: per tracked mode its damped
 //     frequency [Hz], whirl label F / B / - (torsion: T) and damping ratio;
-//   - synchronous (1x) critical speeds (A6).
+//   - synchronous (1x) critical speeds (A6), root-found on the tracks;
+//   - the notes and warnings of the analysis (removed eigenvalues, ambiguous tracking).
 // Output: a table on stdout, the HDF5 file FILE (default "<scenario name>_modal.h5" in the current
 // directory) and the CSV tables next to it, FILE with ".csv" (Campbell) and "_standing.csv".
 //
@@ -43,6 +44,8 @@ struct ModalResult {
   rotor::CampbellDiagram campbell;
   std::vector<rotor::CriticalSpeed> critical;
   std::vector<std::string> track_labels;  ///< "1F", "2B", "3T", "4-"
+  std::vector<std::string> notes;         ///< expected removals (rigid-body eigenvalues)
+  std::vector<std::string> warnings;      ///< unexpected removals, ambiguous tracking
 };
 
 /// Parses "A:B:N" (rpm, N >= 2; A = B allowed only with N = 1) into N equidistant speeds [rpm].

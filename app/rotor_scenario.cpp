@@ -58,8 +58,8 @@ int read_node(const MapReader& m, const std::vector<double>& z_nodes) {
 }
 
 rotor::ShaftSection read_section(const MapReader& m) {
-  m.allow({"length", "outer_diameter", "inner_diameter", "E", "G", "rho", "eta", "n_elements",
-           "max_element_length"},
+  m.allow({"length", "outer_diameter", "inner_diameter", "E", "G", "rho", "eta", "beam",
+           "shear_coefficient", "n_elements", "max_element_length"},
           "a shaft section");
   rotor::ShaftSection s;
   s.length = m.number("length", "m");
@@ -69,6 +69,21 @@ rotor::ShaftSection read_section(const MapReader& m) {
   s.G = m.number("G", "Pa", s.G);
   s.rho = m.number("rho", "kg/m^3", s.rho);
   s.eta = m.number("eta", "s", s.eta);
+  const std::string beam =
+      m.choice("beam", {"rayleigh", "euler-bernoulli", "timoshenko"}, "rayleigh");
+  s.beam = beam == "timoshenko"        ? rotor::BeamTheory::kTimoshenko
+           : beam == "euler-bernoulli" ? rotor::BeamTheory::kEulerBernoulli
+                                       : rotor::BeamTheory::kRayleigh;
+  if (m.has("shear_coefficient")) {
+    if (s.beam != rotor::BeamTheory::kTimoshenko)
+      m.fail("shear_coefficient", "",
+             "needs 'beam: timoshenko' (the " + beam + " beam has no shear deformation)");
+    s.shear_coefficient = m.number("shear_coefficient", "", s.shear_coefficient);
+    if (!(s.shear_coefficient > 0.0 && s.shear_coefficient <= 1.0))
+      m.fail("shear_coefficient", "",
+             "must be in (0, 1], got " + num(s.shear_coefficient) +
+                 " (leave it out for Cowper's formula)");
+  }
   if (m.has("n_elements") && m.has("max_element_length"))
     m.fail("max_element_length", "m", "give either `n_elements` or `max_element_length`, not both");
   s.n_elements = m.integer("n_elements", s.n_elements);

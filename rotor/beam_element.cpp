@@ -44,6 +44,42 @@ Matrix4 hermite_d2d2(double L) {
   return m / (L * L * L);
 }
 
+// (E11) Timoshenko bending stiffness block per unit E I.
+Matrix4 timoshenko_k(double L, double Phi) {
+  Matrix4 m;
+  m << 12, 6 * L, -12, 6 * L,                               //
+      6 * L, (4 + Phi) * L * L, -6 * L, (2 - Phi) * L * L,  //
+      -12, -6 * L, 12, -6 * L,                              //
+      6 * L, (2 - Phi) * L * L, -6 * L, (4 + Phi) * L * L;
+  return m / ((1 + Phi) * L * L * L);
+}
+
+// (E12) Timoshenko translational mass block per unit rho A.
+Matrix4 timoshenko_mt(double L, double Phi) {
+  const double P2 = Phi * Phi;
+  const double m1 = 312 + 588 * Phi + 280 * P2, m2 = 44 + 77 * Phi + 35 * P2;
+  const double m3 = 108 + 252 * Phi + 140 * P2, m4 = 26 + 63 * Phi + 35 * P2;
+  const double m5 = 8 + 14 * Phi + 7 * P2, m6 = 6 + 14 * Phi + 7 * P2;
+  Matrix4 m;
+  m << m1, m2 * L, m3, -m4 * L,                 //
+      m2 * L, m5 * L * L, m4 * L, -m6 * L * L,  //
+      m3, m4 * L, m1, -m2 * L,                  //
+      -m4 * L, -m6 * L * L, -m2 * L, m5 * L * L;
+  return m * (L / (840.0 * (1 + Phi) * (1 + Phi)));
+}
+
+// (E13) Timoshenko rotary-inertia block per unit rho I (and (E14) per unit rho I_p).
+Matrix4 timoshenko_mr(double L, double Phi) {
+  const double r2 = 3 - 15 * Phi, r3 = 4 + 5 * Phi + 10 * Phi * Phi;
+  const double r4 = -1 - 5 * Phi + 5 * Phi * Phi;
+  Matrix4 m;
+  m << 36, r2 * L, -36, r2 * L,                 //
+      r2 * L, r3 * L * L, -r2 * L, r4 * L * L,  //
+      -36, -r2 * L, 36, -r2 * L,                //
+      r2 * L, r4 * L * L, -r2 * L, r3 * L * L;
+  return m / (30.0 * L * (1 + Phi) * (1 + Phi));
+}
+
 // Same 4x4 block in both bending planes (symmetric, decoupled).
 ElementMatrix place_planes(const Matrix4& B) {
   ElementMatrix e = ElementMatrix::Zero();
@@ -78,6 +114,12 @@ ElementMatrix place_torsion(double diag, double off) {
   return e;
 }
 
+// Per-plane bending stiffness block per unit E I: (E3) or (E11).
+Matrix4 bending_block(const BeamElementProperties& p) {
+  if (p.theory == BeamTheory::kTimoshenko) return timoshenko_k(p.L, shear_parameter(p));
+  return hermite_d2d2(p.L);
+}
+
 }  // namespace
 
 CrossSection cross_section(double outer_diameter, double inner_diameter) {
@@ -90,13 +132,41 @@ CrossSection cross_section(double outer_diameter, double inner_diameter) {
   return c;
 }
 
+double cowper_shear_coefficient(double nu, double outer_diameter, double inner_diameter) {
+  const double m = inner_diameter / outer_diameter;
+  const double q = (1 + m * m) * (1 + m * m);
+  return 6 * (1 + nu) * q / ((7 + 6 * nu) * q + (20 + 12 * nu) * m * m);  // (E15)
+}
+
+double shear_coefficient(const BeamElementProperties& p) {
+  if (p.kappa > 0.0) return p.kappa;
+  return cowper_shear_coefficient(p.E / (2.0 * p.G) - 1.0, p.outer_diameter, p.inner_diameter);
+}
+
+double shear_parameter(const BeamElementProperties& p) {
+  if (p.theory != BeamTheory::kTimoshenko) return 0.0;
+  const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
+  return 12.0 * p.E * c.I / (shear_coefficient(p) * p.G * c.A * p.L * p.L);  // (E10)
+}
+
 ElementMatrix translational_mass_e(const BeamElementProperties& p) {
   const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
+  if (p.theory == BeamTheory::kTimoshenko) {
+    return place_planes(p.rho * c.A * timoshenko_mt(p.L, shear_parameter(p)));  // (E12)
+  }
   return place_planes(p.rho * c.A * hermite_nn(p.L));  // (E1)
 }
 
 ElementMatrix rotary_mass_e(const BeamElementProperties& p) {
   const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
+  switch (p.theory) {
+    case BeamTheory::kEulerBernoulli:
+      return ElementMatrix::Zero();
+    case BeamTheory::kTimoshenko:
+      return place_planes(p.rho * c.I * timoshenko_mr(p.L, shear_parameter(p)));  // (E13)
+    case BeamTheory::kRayleigh:
+      break;
+  }
   return place_planes(p.rho * c.I * hermite_d1d1(p.L));  // (E2)
 }
 
@@ -112,7 +182,7 @@ ElementMatrix mass_e(const BeamElementProperties& p) {
 
 ElementMatrix bending_stiffness_e(const BeamElementProperties& p) {
   const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
-  return place_planes(p.E * c.I * hermite_d2d2(p.L));  // (E3)
+  return place_planes(p.E * c.I * bending_block(p));  // (E3), (E11)
 }
 
 ElementMatrix torsion_stiffness_e(const BeamElementProperties& p) {
@@ -127,6 +197,9 @@ ElementMatrix stiffness_e(const BeamElementProperties& p) {
 
 ElementMatrix gyroscopic_e(const BeamElementProperties& p) {
   const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
+  if (p.theory == BeamTheory::kTimoshenko) {
+    return place_skew(p.rho * c.I_p * timoshenko_mr(p.L, shear_parameter(p)));  // (E14)
+  }
   return place_skew(p.rho * c.I_p * hermite_d1d1(p.L));  // (E6)
 }
 
@@ -136,7 +209,7 @@ ElementMatrix internal_damping_e(const BeamElementProperties& p) {
 
 ElementMatrix circulatory_e(const BeamElementProperties& p) {
   const CrossSection c = cross_section(p.outer_diameter, p.inner_diameter);
-  return place_skew(p.eta * p.E * c.I * hermite_d2d2(p.L));  // (E8)
+  return place_skew(p.eta * p.E * c.I * bending_block(p));  // (E8), (E14)
 }
 
 ElementMatrix angular_acceleration_e(const BeamElementProperties& p) {

@@ -1,7 +1,8 @@
-// Two-node Euler-Bernoulli shaft element: bending in two planes (cubic Hermite), torsion (linear),
-// 5 DOF per node. The element matrices of the thesis's Ritz formulation [T 2.24-2.28, 2.42-2.48],
-// with the B-spline ansatz functions u(z), w(z) of [T 2.8-2.10] replaced by finite-element shape
-// functions, in the inertial frame (Omega_B = 0, so W = 0 in [T 2.16, 2.40]).
+// Two-node shaft element: bending in two planes (cubic Hermite; Euler-Bernoulli, Rayleigh or
+// Timoshenko), torsion (linear), 5 DOF per node. The element matrices of the thesis's Ritz
+// formulation [T 2.24-2.28, 2.42-2.48], with the B-spline ansatz functions u(z), w(z) of
+// [T 2.8-2.10] replaced by finite-element shape functions, in the inertial frame (Omega_B = 0, so W
+// = 0 in [T 2.16, 2.40]).
 //
 // Coordinates. The shaft axis is the global z axis, the spin Omega is positive about +z (from x
 // towards y). Node DOFs, in this order:
@@ -41,6 +42,31 @@
 //   (E9) N_B   = [0 G_b; -G_b 0] (per unit Omega_dot): angular-acceleration term,
 //        the same matrix as G                                            [T 2.34, 2.47]
 //
+// Beam theory per element (BeamTheory), all with the gyroscopic matrix (E6):
+//   kRayleigh (default): Euler-Bernoulli bending with the rotary inertia (E2), as above;
+//   kEulerBernoulli: the same without (E2) (M_r = 0);
+//   kTimoshenko: shear deformation and rotary inertia, the element of Nelson [J. Mech. Des. 102
+//   (1980) 793] in the form of Friswell et al., Dynamics of Rotating Machines (2010) sec. 5.4.3,
+//   with the shear parameter
+//     (E10) Phi = 12 E I / (kappa G A L^2)
+//   and the per-plane blocks (DOFs (w_a, w'_a, w_b, w'_b), w' the section rotation):
+//     (E11) K_b = E I / ((1 + Phi) L^3) [12, 6L, -12, 6L; 6L, (4 + Phi) L^2, -6L, (2 - Phi) L^2;
+//                 -12, -6L, 12, -6L; 6L, (2 - Phi) L^2, -6L, (4 + Phi) L^2]
+//     (E12) M_t = rho A L / (840 (1 + Phi)^2) [m1, m2 L, m3, -m4 L; m2 L, m5 L^2, m4 L, -m6 L^2;
+//                 m3, m4 L, m1, -m2 L; -m4 L, -m6 L^2, -m2 L, m5 L^2],
+//           m1 = 312 + 588 Phi + 280 Phi^2, m2 = 44 + 77 Phi + 35 Phi^2,
+//           m3 = 108 + 252 Phi + 140 Phi^2, m4 = 26 + 63 Phi + 35 Phi^2,
+//           m5 = 8 + 14 Phi + 7 Phi^2,      m6 = 6 + 14 Phi + 7 Phi^2
+//     (E13) M_r = rho I / (30 L (1 + Phi)^2) [36, r2 L, -36, r2 L; r2 L, r3 L^2, -r2 L, r4 L^2;
+//                 -36, -r2 L, 36, -r2 L; r2 L, r4 L^2, -r2 L, r3 L^2],
+//           r2 = 3 - 15 Phi, r3 = 4 + 5 Phi + 10 Phi^2, r4 = -1 - 5 Phi + 5 Phi^2
+//     (E14) G_b = (E13) with rho I_p in place of rho I; K_c = eta [0 K_b; -K_b 0] with (E11)
+//   Phi = 0 gives the Rayleigh element. The shear coefficient kappa is given, or by Cowper's
+//   formula for a hollow circular section [J. Appl. Mech. 33 (1966) 335, Table 1], m = d_i / d_o,
+//   Poisson's ratio nu = E / (2 G) - 1:
+//     (E15) kappa = 6 (1 + nu) (1 + m^2)^2 / ((7 + 6 nu) (1 + m^2)^2 + (20 + 12 nu) m^2)
+//   (solid: 6 (1 + nu) / (7 + 6 nu) = 0.886 for nu = 0.3).
+//
 // Mapped to the node DOF order above, the skew plane coupling [0 X; -X 0] of (E6, E8, E9) becomes
 // rows of the x plane times columns of the y plane: +X S, and rows y times columns x: -S X. For a
 // rigid disk this gives J_d beta_x'' + Omega J_p beta_y' = M_x, J_d beta_y'' - Omega J_p beta_x' =
@@ -64,6 +90,13 @@ constexpr int dof_index(int node, NodeDof d) { return kNodeDofs * node + static_
 
 using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 
+/// Bending theory of an element (header comment).
+enum class BeamTheory {
+  kRayleigh,        ///< Euler-Bernoulli with rotary inertia (E1-E3)
+  kEulerBernoulli,  ///< without rotary inertia (E2 = 0)
+  kTimoshenko,      ///< shear deformation and rotary inertia (E10-E14)
+};
+
 /// Geometry and material of one shaft element (a hollow or solid circular tube).
 struct BeamElementProperties {
   double L = 0.0;               ///< element length [m], > 0
@@ -73,6 +106,8 @@ struct BeamElementProperties {
   double G = 0.0;               ///< shear modulus [Pa]
   double rho = 0.0;             ///< density [kg/m^3]
   double eta = 0.0;  ///< Kelvin-Voigt material damping time d_i [s], stress E (eps + eta eps')
+  BeamTheory theory = BeamTheory::kRayleigh;  ///< bending theory
+  double kappa = 0.0;  ///< Timoshenko shear coefficient [-], in (0, 1]; 0: Cowper's (E15)
 };
 
 /// Area and area moments of a circular tube.
@@ -83,23 +118,34 @@ struct CrossSection {
 };
 CrossSection cross_section(double outer_diameter, double inner_diameter);
 
-/// (E1) consistent translational mass [kg, kg m, kg m^2 entries].
+/// (E15) Cowper's shear coefficient of a circular tube for Poisson's ratio nu [-].
+double cowper_shear_coefficient(double nu, double outer_diameter, double inner_diameter);
+
+/// The shear coefficient kappa [-] used by a Timoshenko element: p.kappa if > 0, else (E15) with
+/// nu = E / (2 G) - 1.
+double shear_coefficient(const BeamElementProperties& p);
+
+/// (E10) the shear parameter Phi [-]: 12 E I / (kappa G A L^2) for kTimoshenko, 0 otherwise.
+double shear_parameter(const BeamElementProperties& p);
+
+/// (E1) consistent translational mass [kg, kg m, kg m^2 entries] ((E12) for kTimoshenko).
 ElementMatrix translational_mass_e(const BeamElementProperties& p);
-/// (E2) rotary inertia of the cross-sections.
+/// (E2) rotary inertia of the cross-sections (zero for kEulerBernoulli; (E13) for kTimoshenko).
 ElementMatrix rotary_mass_e(const BeamElementProperties& p);
 /// (E4) torsion mass (only the two phi DOFs).
 ElementMatrix torsion_mass_e(const BeamElementProperties& p);
 /// (E1) + (E2) + (E4): the element mass matrix M_e, symmetric positive definite.
 ElementMatrix mass_e(const BeamElementProperties& p);
 
-/// (E3) bending stiffness in both planes [N/m, N, N m entries].
+/// (E3) bending stiffness in both planes [N/m, N, N m entries] ((E11) for kTimoshenko).
 ElementMatrix bending_stiffness_e(const BeamElementProperties& p);
 /// (E5) torsion stiffness (only the two phi DOFs) [N m/rad].
 ElementMatrix torsion_stiffness_e(const BeamElementProperties& p);
 /// (E3) + (E5): the element stiffness matrix K_e (K_V of [T 2.27]), symmetric, 5 rigid modes.
 ElementMatrix stiffness_e(const BeamElementProperties& p);
 
-/// (E6) gyroscopic matrix per unit spin speed [kg m^2]; skew. Multiply by Omega [rad/s].
+/// (E6) gyroscopic matrix per unit spin speed [kg m^2]; skew ((E14) for kTimoshenko). Multiply
+/// by Omega [rad/s].
 ElementMatrix gyroscopic_e(const BeamElementProperties& p);
 /// (E7) internal (Kelvin-Voigt) damping D_R = eta K_e [N s/m ...]; symmetric.
 ElementMatrix internal_damping_e(const BeamElementProperties& p);

@@ -2,16 +2,19 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
+#include <iomanip>
 #include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rubsim::rotor {
 namespace {
@@ -61,6 +64,30 @@ std::vector<int> group_free_dofs(const Rotor& rotor, ModeKind kind,
   return idx;
 }
 
+// omega^2 below this fraction of the reference c is a rigid-body mode (A1).
+constexpr double kRigidStanding = 1e-12;
+
+// (A1a) eigenpairs of M x = mu (K + c M) x as omega^2 = 1 / mu - c, ascending; c is raised
+// until K + c M is positive definite. Returns false if that never happens.
+bool shifted_inverse(const MatrixXd& Mg, const MatrixXd& Kg, double& c, VectorXd& w2, MatrixXd& X) {
+  for (int attempt = 0; attempt < 8; ++attempt, c *= 10.0) {
+    const MatrixXd B = Kg + c * Mg;
+    Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(Mg, B);
+    if (es.info() != Eigen::Success) continue;
+    const Eigen::Index n = Mg.rows();
+    w2.resize(n);
+    X.resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {  // mu descending = omega^2 ascending
+      const Eigen::Index i = n - 1 - j;
+      const double mu = es.eigenvalues()(i);
+      w2(j) = mu > 0.0 ? 1.0 / mu - c : std::numeric_limits<double>::infinity();
+      X.col(j) = es.eigenvectors().col(i);
+    }
+    return true;
+  }
+  return false;
+}
+
 // (A1) modes of one group, shapes expanded to n_dofs.
 std::vector<Mode> group_modes(const Rotor& rotor, ModeKind kind, const std::vector<bool>& fixed,
                               const MatrixXd& M, const MatrixXd& K) {
@@ -70,19 +97,57 @@ std::vector<Mode> group_modes(const Rotor& rotor, ModeKind kind, const std::vect
   const MatrixXd Mg = M(idx, idx);
   const MatrixXd Kg = K(idx, idx);
   const MatrixXd Kg_sym = 0.5 * (Kg + Kg.transpose());
+  const Eigen::Index n = Mg.rows();
+  // (A1b) direct form.
   Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(Kg_sym, Mg);
   if (es.info() != Eigen::Success) {
     throw std::runtime_error(
         "standing_modes: mass matrix is not positive definite on the free DOFs");
   }
-  for (Eigen::Index j = 0; j < es.eigenvalues().size(); ++j) {
+  VectorXd w2 = es.eigenvalues();
+  MatrixXd X = es.eigenvectors();
+  const double w2_max = std::max(w2.maxCoeff(), 0.0);
+  // (A1a) shifted inverse form, c from the Rayleigh bound min_i K_ii / M_ii >= omega_1^2, then
+  // once more at the lowest elastic omega^2 if that lies far below.
+  double c = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (Kg_sym(i, i) > 0.0 && Mg(i, i) > 0.0) c = std::min(c, Kg_sym(i, i) / Mg(i, i));
+  }
+  VectorXd w2_low;
+  MatrixXd X_low;
+  bool low = std::isfinite(c) && shifted_inverse(Mg, Kg_sym, c, w2_low, X_low);
+  if (low) {
+    double c1 = 0.0;
+    for (Eigen::Index j = 0; j < n && c1 == 0.0; ++j) {
+      if (w2_low(j) > kRigidStanding * c) c1 = w2_low(j);
+    }
+    if (c1 > 0.0 && c1 < 1e-2 * c) {
+      c = c1;
+      low = shifted_inverse(Mg, Kg_sym, c, w2_low, X_low);
+    }
+  }
+  if (low) {
+    const double split = std::sqrt(c * w2_max);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (w2_low(j) < split) {
+        w2(j) = w2_low(j);
+        X.col(j) = X_low.col(j);
+      }
+    }
+  }
+  const double ref = low ? c : w2_max;
+  for (Eigen::Index j = 0; j < n; ++j) {
     Mode m;
-    m.omega = std::sqrt(std::max(es.eigenvalues()(j), 0.0));
+    m.omega = w2(j) > kRigidStanding * ref ? std::sqrt(w2(j)) : 0.0;
     m.kind = kind;
     m.shape = VectorXd::Zero(rotor.n_dofs);
-    for (std::size_t k = 0; k < idx.size(); ++k) m.shape(idx[k]) = es.eigenvectors()(k, j);
+    VectorXd x = X.col(j);
+    x /= std::sqrt(x.dot(Mg * x));  // x^T M_g x = 1
+    for (std::size_t k = 0; k < idx.size(); ++k) m.shape(idx[k]) = x(static_cast<Eigen::Index>(k));
     modes.push_back(std::move(m));
   }
+  std::stable_sort(modes.begin(), modes.end(),
+                   [](const Mode& a, const Mode& b) { return a.omega < b.omega; });
   return modes;
 }
 
@@ -100,75 +165,109 @@ struct QuadraticProblem {
   MatrixXd P;                // n_dofs x n
   int n_nodes = 0;
   std::vector<bool> is_phi;  // size n: coordinate belongs to the torsion group
+  double c = 1.0;            // reference frequency of (A3) [rad/s]
+  int n_rigid = 0;           // rigid-body standing modes (each a double eigenvalue s = 0)
 };
 
 struct ModeAtSpeed {
   cd s;
-  VectorXcd v;         // physical displacement, unit norm
+  VectorXcd x;         // coordinates, x^H M x = 1
+  VectorXcd v;         // physical displacement P x
   double torsion = 0;  // fraction of the kinetic energy x^H M x in the torsion coordinates
+};
+
+struct Spectrum {
+  double Omega = 0.0;
+  std::vector<ModeAtSpeed> modes;  // ascending |s|
+  int n_rigid = 0;                 // eigenvalues removed below the rigid-body floor
+  int n_unresolved = 0;            // eigenvalues removed above 1e12 c
+  double floor = 0.0;              // the rigid-body floor [rad/s]
 };
 
 // Torsion and bending coordinates are not coupled by M (full or reduced), so the kinetic energy
 // splits into the two groups.
 double torsion_fraction(const VectorXcd& x, const MatrixXd& M, const std::vector<bool>& is_phi) {
-  const VectorXd a = x.real(), b = x.imag();
-  VectorXd a_phi = a, b_phi = b;
+  VectorXcd x_phi = x;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (!is_phi[i]) a_phi(i) = b_phi(i) = 0.0;
+    if (!is_phi[i]) x_phi(i) = 0.0;
   }
-  // x^H M x = a^T M a + b^T M b for symmetric M.
-  const double e = a.dot(M * a) + b.dot(M * b);
-  const double e_phi = a_phi.dot(M * a_phi) + b_phi.dot(M * b_phi);
+  const double e = std::real(x.dot(M * x));
+  const double e_phi = std::real(x_phi.dot(M * x_phi));
   return e > 0.0 ? e_phi / e : 0.0;
 }
 
-std::vector<ModeAtSpeed> modes_at_speed(const QuadraticProblem& p, const Eigen::LLT<MatrixXd>& llt,
-                                        double Omega, double omega_min) {
+constexpr double kUnresolvedMu = 1e-12;  // |mu| below: |s| > 1e12 c, not resolved (A3)
+
+// (A3) all eigenvalues with Im s > omega_min at one speed, by shift-invert (A3a).
+Spectrum modes_at_speed(const QuadraticProblem& p, double Omega, double omega_min) {
   const Eigen::Index n = p.M.rows();
-  MatrixXd A = MatrixXd::Zero(2 * n, 2 * n);
-  A.topRightCorner(n, n).setIdentity();
-  A.bottomLeftCorner(n, n) = -llt.solve(p.K + Omega * p.K_c);
-  A.bottomRightCorner(n, n) = -llt.solve(p.D + Omega * p.G);
+  const double c = p.c;
+  const MatrixXd Mh = c * c * p.M;
+  const MatrixXd Ch = c * (p.D + Omega * p.G);
+  const MatrixXd Kh = p.K + Omega * p.K_c;
+  // sigma^ = 1 (Q^ nonsingular for PSD K); other shifts only if the LU says it is singular.
+  double sigma = 1.0;
+  Eigen::PartialPivLU<MatrixXd> lu;
+  for (double trial : {1.0, 1.37, 0.73}) {
+    sigma = trial;
+    lu.compute(sigma * sigma * Mh + sigma * Ch + Kh);
+    if (lu.rcond() > 1e3 * std::numeric_limits<double>::epsilon()) break;
+  }
+  const MatrixXd X = lu.solve(Ch + sigma * Mh);
+  const MatrixXd Y = lu.solve(Mh);
+  MatrixXd B(2 * n, 2 * n);
+  B.topLeftCorner(n, n) = -X;
+  B.topRightCorner(n, n) = -Y;
+  B.bottomLeftCorner(n, n) = MatrixXd::Identity(n, n) - sigma * X;
+  B.bottomRightCorner(n, n) = -sigma * Y;
   // Real Schur first; it fails for some speeds of the nominally mounted rig (a near-defective
   // pair), then the complex Schur form of the same matrix.
-  VectorXcd lambda;
+  VectorXcd mu;
   Eigen::MatrixXcd V;
-  Eigen::EigenSolver<MatrixXd> es(A, true);
+  Eigen::EigenSolver<MatrixXd> es(B, true);
   if (es.info() == Eigen::Success) {
-    lambda = es.eigenvalues();
+    mu = es.eigenvalues();
     V = es.eigenvectors();
   } else {
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> ces(A.cast<cd>(), true);
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> ces(B.cast<cd>(), true);
     if (ces.info() != Eigen::Success)
       throw std::runtime_error("campbell: eigenvalue iteration did not converge at Omega = " +
                                std::to_string(Omega) + " rad/s");
-    lambda = ces.eigenvalues();
+    mu = ces.eigenvalues();
     V = ces.eigenvectors();
   }
-  // Round-off floor: a rigid-body mode (a Jordan block at s = 0) comes out as |s| of order
-  // sqrt(eps ||A||); 10 times that is not a vibration mode.
-  const double floor =
-      10.0 * std::sqrt(std::numeric_limits<double>::epsilon() * A.lpNorm<Eigen::Infinity>());
-  std::vector<ModeAtSpeed> modes;
+  Spectrum out;
+  out.Omega = Omega;
+  // A rigid-body mode is a Jordan block at s = 0: its computed eigenvalues spread by
+  // sqrt(eps ||B||) around mu = -1 / sigma^, i.e. |s^| of that order.
+  const double floor_h = 100.0 * std::sqrt(std::numeric_limits<double>::epsilon() *
+                                           std::max(1.0, B.lpNorm<Eigen::Infinity>()));
+  out.floor = floor_h * c;
   for (Eigen::Index j = 0; j < 2 * n; ++j) {
-    const cd s = lambda(j);
-    if (!(s.imag() > omega_min) || std::abs(s) <= floor) continue;
-    const VectorXcd x = V.col(j).head(n);
+    if (std::abs(mu(j)) < kUnresolvedMu) {
+      ++out.n_unresolved;
+      continue;
+    }
+    const cd sh = sigma + 1.0 / mu(j);
+    if (std::abs(sh) < floor_h) {
+      ++out.n_rigid;
+      continue;
+    }
+    const cd s = c * sh;
+    if (!(s.imag() > omega_min)) continue;
+    VectorXcd x = V.col(j).head(n);
+    const double e = std::real(x.dot(p.M * x));
+    if (e > 0.0) x /= std::sqrt(e);
     VectorXcd v = p.P.cast<cd>() * x;
-    const double nv = v.norm();
-    if (nv > 0.0) v /= nv;
-    modes.push_back({s, std::move(v), torsion_fraction(x, p.M, p.is_phi)});
+    const double t = torsion_fraction(x, p.M, p.is_phi);
+    out.modes.push_back({s, std::move(x), std::move(v), t});
   }
   // Lowest undamped natural frequency |s| first: heavily damped high modes (Kelvin-Voigt damping
   // makes them overdamped-like with small Im s) stay at the end.
-  std::sort(modes.begin(), modes.end(), [](const ModeAtSpeed& a, const ModeAtSpeed& b) {
+  std::sort(out.modes.begin(), out.modes.end(), [](const ModeAtSpeed& a, const ModeAtSpeed& b) {
     return std::abs(a.s) < std::abs(b.s);
   });
-  return modes;
-}
-
-double mac(const VectorXcd& a, const VectorXcd& b) {
-  return std::norm(a.dot(b)) / (a.squaredNorm() * b.squaredNorm());
+  return out;
 }
 
 // (A4) whirl sense from the node orbits.
@@ -183,6 +282,229 @@ Whirl whirl_of(const VectorXcd& v, int n_nodes, const CampbellOptions& o) {
   }
   if (!(pf + pb > 0.0) || std::abs(pf - pb) < o.whirl_margin * (pf + pb)) return Whirl::kNone;
   return pf > pb ? Whirl::kForward : Whirl::kBackward;
+}
+
+// (A5) thresholds of an accepted tracking step.
+constexpr double kMacAccept = 0.9;
+constexpr double kMacMargin = 0.5;
+constexpr double kJump = 0.5;
+constexpr double kDegenerate = 1e-6;  // relative |s_i - s_j| of a degenerate pair (above the
+                                      // round-off of (A3a) on the textbook rotors, 1e-9)
+
+// A track's mode at one speed, with the M-orthonormal basis of its degenerate cluster.
+struct TrackState {
+  ModeAtSpeed mode;
+  Eigen::MatrixXcd cluster;  // n x k, k >= 1 (k = 1: the mode itself)
+  bool lost = false;
+};
+
+// M-orthonormal bases of the degenerate clusters of a spectrum, one per mode.
+std::vector<Eigen::MatrixXcd> clusters(const Spectrum& sp, const MatrixXd& M) {
+  const std::size_t nm = sp.modes.size();
+  std::vector<Eigen::MatrixXcd> out(nm);
+  for (std::size_t a = 0; a < nm; ++a) {
+    std::vector<std::size_t> members;
+    for (std::size_t b = 0; b < nm; ++b) {
+      if (std::abs(sp.modes[b].s - sp.modes[a].s) <= kDegenerate * std::abs(sp.modes[a].s))
+        members.push_back(b);
+    }
+    Eigen::MatrixXcd U(sp.modes[a].x.size(), 0);
+    for (std::size_t b : members) {
+      VectorXcd u = sp.modes[b].x;
+      for (Eigen::Index k = 0; k < U.cols(); ++k) u -= U.col(k) * U.col(k).dot(M * u);
+      const double e = std::real(u.dot(M * u));
+      if (!(e > 1e-12)) continue;
+      U.conservativeResize(Eigen::NoChange, U.cols() + 1);
+      U.col(U.cols() - 1) = u / std::sqrt(e);
+    }
+    out[a] = U;
+  }
+  return out;
+}
+
+// (A5) energy fraction of b (x^H M x = 1) in the subspace U (M-orthonormal columns).
+double mac(const Eigen::MatrixXcd& U, const VectorXcd& b, const MatrixXd& M) {
+  return (U.adjoint() * (M * b)).squaredNorm();
+}
+
+// (A5) greedy assignment of states to the modes of `sp`; `ok` tells whether the step is
+// accepted. assigned[t] = -1: no mode left.
+std::vector<int> assign(const std::vector<TrackState>& states, const Spectrum& sp,
+                        const MatrixXd& M, bool& ok, double& worst_mac) {
+  const std::size_t nt = states.size(), nm = sp.modes.size();
+  MatrixXd C = MatrixXd::Zero(static_cast<Eigen::Index>(nt), static_cast<Eigen::Index>(nm));
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (states[t].lost) continue;
+    for (std::size_t m = 0; m < nm; ++m) C(t, m) = mac(states[t].cluster, sp.modes[m].x, M);
+  }
+  std::vector<int> assigned(nt, -1);
+  std::vector<bool> taken(nm, false);
+  for (std::size_t round = 0; round < nt; ++round) {
+    double best = -1.0;
+    int bt = -1, bm = -1;
+    for (std::size_t t = 0; t < nt; ++t) {
+      if (assigned[t] >= 0 || states[t].lost) continue;
+      for (std::size_t m = 0; m < nm; ++m) {
+        if (!taken[m] && C(t, m) > best) {
+          best = C(t, m);
+          bt = static_cast<int>(t);
+          bm = static_cast<int>(m);
+        }
+      }
+    }
+    if (bt < 0) break;
+    assigned[bt] = bm;
+    taken[bm] = true;
+  }
+  ok = true;
+  worst_mac = 1.0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (states[t].lost) continue;
+    const int m = assigned[t];
+    if (m < 0) {
+      ok = false;
+      worst_mac = 0.0;
+      continue;
+    }
+    const cd s_b = sp.modes[m].s, s_a = states[t].mode.s;
+    // The next candidate, leaving out the modes degenerate with m at b and those taken by the
+    // tracks degenerate with t at a (interchangeable there: their values are equal).
+    double second = 0.0;
+    for (std::size_t k = 0; k < nm; ++k) {
+      if (static_cast<int>(k) == m) continue;
+      if (std::abs(sp.modes[k].s - s_b) <= kDegenerate * std::abs(s_b)) continue;
+      bool mate = false;
+      for (std::size_t u = 0; u < nt && !mate; ++u) {
+        mate = u != t && assigned[u] == static_cast<int>(k) && !states[u].lost &&
+               std::abs(states[u].mode.s - s_a) <= kDegenerate * std::abs(s_a);
+      }
+      if (!mate) second = std::max(second, C(t, k));
+    }
+    worst_mac = std::min(worst_mac, C(t, m));
+    // A track degenerate at a (a pair splitting, e.g. from Omega = 0) may take either member:
+    // the values at a are equal; the margin applies to tracks with one mode at a.
+    const bool split = states[t].cluster.cols() > 1;
+    if (C(t, m) < kMacAccept || (!split && C(t, m) - second < kMacMargin) ||
+        std::abs(s_b - s_a) > kJump * std::max(std::abs(s_a), std::abs(s_b)))
+      ok = false;
+  }
+  return assigned;
+}
+
+struct Tracker {
+  const QuadraticProblem& p;
+  const CampbellOptions& o;
+  std::vector<double> refined;
+  std::vector<std::string> warnings;
+  int max_rigid = 0, max_unresolved = 0, min_rigid = std::numeric_limits<int>::max();
+  double floor = 0.0;
+
+  Spectrum solve(double Omega) {
+    Spectrum sp = modes_at_speed(p, Omega, o.omega_min);
+    max_rigid = std::max(max_rigid, sp.n_rigid);
+    min_rigid = std::min(min_rigid, sp.n_rigid);
+    max_unresolved = std::max(max_unresolved, sp.n_unresolved);
+    floor = std::max(floor, sp.floor);
+    return sp;
+  }
+
+  // New states of the tracks at the modes `assigned` of `sp`.
+  std::vector<TrackState> advance(const std::vector<TrackState>& states, const Spectrum& sp,
+                                  const std::vector<int>& assigned) {
+    const std::vector<Eigen::MatrixXcd> cl = clusters(sp, p.M);
+    std::vector<TrackState> next = states;
+    for (std::size_t t = 0; t < states.size(); ++t) {
+      if (states[t].lost) continue;
+      if (assigned[t] < 0) {
+        next[t].lost = true;
+        continue;
+      }
+      next[t].mode = sp.modes[assigned[t]];
+      next[t].cluster = cl[assigned[t]];
+    }
+    return next;
+  }
+
+  // (A5) states at Omega_b from states at Omega_a, bisecting until every step is accepted.
+  // `path` receives the states at every speed evaluated after Omega_a, in order.
+  std::vector<TrackState> step(const std::vector<TrackState>& states, double Omega_a,
+                               double Omega_b, int depth,
+                               std::vector<std::pair<double, std::vector<TrackState>>>* path) {
+    const Spectrum sp = solve(Omega_b);
+    bool ok = false;
+    double worst = 0.0;
+    const std::vector<int> a = assign(states, sp, p.M, ok, worst);
+    if (!ok && depth < o.max_refinement) {
+      const double mid = 0.5 * (Omega_a + Omega_b);
+      refined.push_back(mid);
+      const std::vector<TrackState> s_mid = step(states, Omega_a, mid, depth + 1, path);
+      return step(s_mid, mid, Omega_b, depth + 1, path);
+    }
+    if (!ok) {
+      std::ostringstream w;
+      w << "campbell: tracking between Omega = " << Omega_a << " and " << Omega_b
+        << " rad/s is ambiguous at the finest bisection (lowest MAC " << worst << ")";
+      warnings.push_back(w.str());
+    }
+    std::vector<TrackState> next = advance(states, sp, a);
+    if (path) path->emplace_back(Omega_b, next);
+    return next;
+  }
+};
+
+// (A6) Illinois iteration for the root of omega_t(Omega) - order Omega between two evaluated
+// states of track t (f changes sign).
+CriticalSpeed root_on_track(Tracker& tr, std::size_t t, double order, double Wa,
+                            std::vector<TrackState> Sa, double Wb, std::vector<TrackState> Sb) {
+  auto f_of = [&](const std::vector<TrackState>& S, double W) {
+    return S[t].mode.s.imag() - order * W;
+  };
+  double fa = f_of(Sa, Wa), fb = f_of(Sb, Wb);
+  int side = 0;
+  for (int it = 0; it < 100 && std::abs(Wb - Wa) > 1e-10 * std::max(std::abs(Wa), std::abs(Wb));
+       ++it) {
+    const double W = (fa * Wb - fb * Wa) / (fa - fb);
+    // Continue track t alone from the nearer end.
+    const bool from_a = std::abs(W - Wa) <= std::abs(W - Wb);
+    const std::vector<TrackState>& S0 = from_a ? Sa : Sb;
+    std::vector<TrackState> one(S0.size());
+    for (std::size_t k = 0; k < S0.size(); ++k) one[k].lost = true;
+    one[t] = S0[t];
+    const std::vector<TrackState> S = tr.step(one, from_a ? Wa : Wb, W, 0, nullptr);
+    if (S[t].lost) break;
+    const double f = f_of(S, W);
+    if (f == 0.0) {
+      Wa = Wb = W;
+      Sa = Sb = S;
+      break;
+    }
+    if ((f > 0.0) == (fa > 0.0)) {
+      Wa = W;
+      Sa = S;
+      fa = f;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      Wb = W;
+      Sb = S;
+      fb = f;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  const bool take_a = std::abs(fa) <= std::abs(fb);
+  const double W = (fa * Wb - fb * Wa) / (fa - fb);
+  CriticalSpeed c;
+  c.track = static_cast<int>(t);
+  c.Omega = std::isfinite(W) ? W : (take_a ? Wa : Wb);
+  c.order = order;
+  // The whirl of the mode at the root; for a degenerate pair (any combination is a mode) the
+  // caller takes the track's label.
+  const TrackState& end = (take_a ? Sa : Sb)[t];
+  c.whirl = end.mode.torsion > 0.5 || end.cluster.cols() > 1
+                ? Whirl::kNone
+                : whirl_of(end.mode.v, tr.p.n_nodes, tr.o);
+  return c;
 }
 
 CampbellDiagram campbell_impl(const QuadraticProblem& p, const std::vector<double>& speeds,
@@ -200,76 +522,124 @@ CampbellDiagram campbell_impl(const QuadraticProblem& p, const std::vector<doubl
     throw std::invalid_argument("campbell: whirl_node " + std::to_string(o.whirl_node) +
                                 " does not exist");
   }
+  for (double k : o.critical_orders) {
+    if (!(k > 0.0) || !std::isfinite(k)) {
+      std::ostringstream s;
+      s << "campbell: critical speed order must be > 0, got " << k;
+      throw std::invalid_argument(s.str());
+    }
+  }
+  if (o.max_refinement < 0) throw std::invalid_argument("campbell: max_refinement must be >= 0");
   const Eigen::LLT<MatrixXd> llt(p.M);
   if (llt.info() != Eigen::Success) {
     throw std::runtime_error("campbell: mass matrix is not positive definite on the free DOFs");
   }
 
+  Tracker tr{p, o, {}, {}, 0, 0, std::numeric_limits<int>::max(), 0.0};
   CampbellDiagram diagram;
   diagram.speeds = speeds;
-  std::vector<VectorXcd> last;  // last physical vector of each track
-  std::vector<int> torsional_votes;
+  diagram.omega_ref = p.c;
+  diagram.critical_orders = o.critical_orders;
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
+  // First speed: the n_modes lowest |s|.
+  const Spectrum first = tr.solve(speeds[0]);
+  const std::size_t nt = std::min<std::size_t>(o.n_modes, first.modes.size());
+  std::vector<TrackState> states(nt);
+  {
+    const std::vector<Eigen::MatrixXcd> cl = clusters(first, p.M);
+    for (std::size_t t = 0; t < nt; ++t) {
+      states[t].mode = first.modes[t];
+      states[t].cluster = cl[t];
+    }
+  }
+  diagram.tracks.resize(nt);
+  // Every evaluated speed along the path with the states there (for the critical speeds).
+  std::vector<std::pair<double, std::vector<TrackState>>> path{{speeds[0], states}};
+  std::vector<std::size_t> grid_index{0};  // position in `path` of each grid speed
+  for (std::size_t k = 1; k < speeds.size(); ++k) {
+    states = tr.step(states, speeds[k - 1], speeds[k], 0, &path);
+    grid_index.push_back(path.size() - 1);
+  }
+
+  std::vector<int> torsional_votes(nt, 0);
   for (std::size_t k = 0; k < speeds.size(); ++k) {
-    const std::vector<ModeAtSpeed> modes = modes_at_speed(p, llt, speeds[k], o.omega_min);
-    if (k == 0) {
-      const std::size_t n = std::min<std::size_t>(o.n_modes, modes.size());
-      diagram.tracks.resize(n);
-      last.resize(n);
-      torsional_votes.assign(n, 0);
-    }
-    // (A5) greedy assignment of the tracks to the modes by decreasing MAC.
-    const std::size_t nt = diagram.tracks.size();
-    std::vector<int> assigned(nt, -1);
-    if (k == 0) {
-      std::iota(assigned.begin(), assigned.end(), 0);
-    } else {
-      std::vector<bool> taken(modes.size(), false);
-      for (std::size_t round = 0; round < nt; ++round) {
-        double best = -1.0;
-        int bt = -1, bm = -1;
-        for (std::size_t t = 0; t < nt; ++t) {
-          if (assigned[t] >= 0) continue;
-          for (std::size_t m = 0; m < modes.size(); ++m) {
-            if (taken[m]) continue;
-            const double c = mac(last[t], modes[m].v);
-            if (c > best) {
-              best = c;
-              bt = static_cast<int>(t);
-              bm = static_cast<int>(m);
-            }
-          }
-        }
-        if (bt < 0) break;
-        assigned[bt] = bm;
-        taken[bm] = true;
-      }
-    }
+    const std::vector<TrackState>& S = path[grid_index[k]].second;
     for (std::size_t t = 0; t < nt; ++t) {
       CampbellTrack& track = diagram.tracks[t];
-      if (assigned[t] < 0) {
+      if (S[t].lost) {
         track.omega.push_back(nan);
         track.zeta.push_back(nan);
         track.whirl.push_back(Whirl::kNone);
         continue;
       }
-      const ModeAtSpeed& m = modes[assigned[t]];
+      const ModeAtSpeed& m = S[t].mode;
       track.omega.push_back(m.s.imag());
       track.zeta.push_back(-m.s.real() / std::abs(m.s));
       const bool torsional = m.torsion > 0.5;
       torsional_votes[t] += torsional ? 1 : -1;
       track.whirl.push_back(torsional ? Whirl::kNone : whirl_of(m.v, p.n_nodes, o));
-      last[t] = m.v;
     }
   }
-
-  for (std::size_t t = 0; t < diagram.tracks.size(); ++t) {
+  for (std::size_t t = 0; t < nt; ++t) {
     CampbellTrack& track = diagram.tracks[t];
     const auto nf = std::count(track.whirl.begin(), track.whirl.end(), Whirl::kForward);
     const auto nb = std::count(track.whirl.begin(), track.whirl.end(), Whirl::kBackward);
     track.label = nf > nb ? Whirl::kForward : (nb > nf ? Whirl::kBackward : Whirl::kNone);
     track.torsional = torsional_votes[t] > 0;
+  }
+
+  // (A6) critical speeds: sign changes of omega_t - k Omega between evaluated speeds.
+  for (double order : o.critical_orders) {
+    std::vector<CriticalSpeed> found;
+    for (std::size_t t = 0; t < nt; ++t) {
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        const TrackState& a = path[k].second[t];
+        const TrackState& b = path[k + 1].second[t];
+        if (a.lost || b.lost) continue;
+        const double fa = a.mode.s.imag() - order * path[k].first;
+        const double fb = b.mode.s.imag() - order * path[k + 1].first;
+        if (!((fa > 0.0 && fb <= 0.0) || (fa < 0.0 && fb >= 0.0))) continue;
+        if (fb == 0.0 && k + 2 < path.size()) continue;  // counted at the next interval
+        CriticalSpeed c = root_on_track(tr, t, order, path[k].first, path[k].second,
+                                        path[k + 1].first, path[k + 1].second);
+        if (c.whirl == Whirl::kNone) c.whirl = diagram.tracks[t].label;
+        c.torsional = diagram.tracks[t].torsional;
+        found.push_back(c);
+      }
+    }
+    std::sort(found.begin(), found.end(),
+              [](const CriticalSpeed& a, const CriticalSpeed& b) { return a.Omega < b.Omega; });
+    diagram.critical.insert(diagram.critical.end(), found.begin(), found.end());
+  }
+
+  // Removed eigenvalues and tracking, reported.
+  std::sort(tr.refined.begin(), tr.refined.end());
+  diagram.refined = tr.refined;
+  diagram.warnings = tr.warnings;
+  const auto num = [](double x) {
+    std::ostringstream s;
+    s << std::setprecision(4) << x;
+    return s.str();
+  };
+  if (tr.max_rigid > 0) {
+    const std::string what = "campbell: " +
+                             (tr.min_rigid == tr.max_rigid ? std::to_string(tr.max_rigid)
+                                                           : std::to_string(tr.min_rigid) + " to " +
+                                                                 std::to_string(tr.max_rigid)) +
+                             " eigenvalues at s = 0 (|s| < " + num(tr.floor) +
+                             " rad/s) removed per speed as rigid-body modes; the standing rotor "
+                             "has " +
+                             std::to_string(p.n_rigid) + " rigid-body mode(s), 2 eigenvalues each";
+    if (tr.max_rigid <= 2 * p.n_rigid)
+      diagram.notes.push_back(what);
+    else
+      diagram.warnings.push_back(what + ": vibration modes below the floor may be lost");
+  }
+  if (tr.max_unresolved > 0) {
+    diagram.warnings.push_back("campbell: " + std::to_string(tr.max_unresolved) +
+                               " eigenvalues above " + num(p.c / kUnresolvedMu) +
+                               " rad/s are not resolved (DOFs of negligible mass); not tracked");
   }
   return diagram;
 }
@@ -352,13 +722,49 @@ ReducedRotor reduce_modal(const Rotor& rotor, int n_bending, int n_torsion,
   return reduce_impl(rotor, {n_bending, n_bending, n_torsion}, fixed_dofs);
 }
 
+namespace {
+
+// c of (A3) and the rigid-body count from the standing modes.
+void set_reference(QuadraticProblem& p, const std::vector<double>& omega) {
+  double c = 0.0;
+  p.n_rigid = 0;
+  for (double w : omega) {
+    if (w > 0.0)
+      c = c > 0.0 ? std::min(c, w) : w;
+    else
+      ++p.n_rigid;
+  }
+  p.c = c > 0.0 ? c : 1.0;
+}
+
+}  // namespace
+
 CampbellDiagram campbell(const Rotor& rotor, const std::vector<double>& speeds,
                          const CampbellOptions& options, const std::vector<int>& fixed_dofs) {
-  // The complete standing-mode basis of the free DOFs (a similarity transformation, so the
-  // eigenvalues are those of the full model): the first-order form in modal coordinates is far
-  // better conditioned than in nodal ones (measured: 1e-9 instead of 1e-5 relative on the low
-  // modes of a 13-node rotor with internal damping).
-  return campbell(reduce_impl(rotor, {-1, -1, -1}, fixed_dofs), speeds, options);
+  // Nodal coordinates of the free DOFs; shift-invert (A3a) resolves the low modes whatever the
+  // spread of the spectrum, so no change of basis is needed.
+  const std::vector<bool> fixed = fixed_mask(rotor.n_dofs, fixed_dofs);
+  std::vector<int> idx;
+  for (int i = 0; i < rotor.n_dofs; ++i) {
+    if (!fixed[i]) idx.push_back(i);
+  }
+  const RotorMatrices& m = rotor.matrices;
+  QuadraticProblem p;
+  p.M = MatrixXd(m.M)(idx, idx);
+  p.K = MatrixXd(m.K)(idx, idx);
+  p.D = MatrixXd(m.D)(idx, idx);
+  p.G = MatrixXd(m.G)(idx, idx);
+  p.K_c = MatrixXd(m.K_c)(idx, idx);
+  p.P = MatrixXd::Zero(rotor.n_dofs, static_cast<Eigen::Index>(idx.size()));
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    p.P(idx[k], static_cast<Eigen::Index>(k)) = 1.0;
+    p.is_phi.push_back(idx[k] % kNodeDofs == static_cast<int>(NodeDof::kPhi));
+  }
+  p.n_nodes = rotor.n_nodes;
+  std::vector<double> omega;
+  for (const Mode& mode : standing_modes(rotor, fixed_dofs)) omega.push_back(mode.omega);
+  set_reference(p, omega);
+  return campbell_impl(p, speeds, options);
 }
 
 CampbellDiagram campbell(const ReducedRotor& reduced, const std::vector<double>& speeds,
@@ -373,30 +779,26 @@ CampbellDiagram campbell(const ReducedRotor& reduced, const std::vector<double>&
   p.P = reduced.T;
   p.n_nodes = reduced.n_nodes;
   for (ModeKind k : reduced.kind) p.is_phi.push_back(k == ModeKind::kTorsion);
+  set_reference(
+      p, std::vector<double>(reduced.omega.data(), reduced.omega.data() + reduced.omega.size()));
   return campbell_impl(p, speeds, options);
 }
 
 std::vector<CriticalSpeed> critical_speeds(const CampbellDiagram& diagram, double order) {
+  // The orders computed are those of CampbellOptions::critical_orders; a tracked order with no
+  // crossing gives an empty list, so the order is looked up in the options' record.
   std::vector<CriticalSpeed> out;
-  const std::vector<double>& W = diagram.speeds;
-  for (std::size_t t = 0; t < diagram.tracks.size(); ++t) {
-    const CampbellTrack& track = diagram.tracks[t];
-    for (std::size_t k = 0; k + 1 < W.size(); ++k) {
-      const double f0 = track.omega[k] - order * W[k];
-      const double f1 = track.omega[k + 1] - order * W[k + 1];
-      if (!std::isfinite(f0) || !std::isfinite(f1)) continue;
-      if (!((f0 > 0.0 && f1 <= 0.0) || (f0 < 0.0 && f1 >= 0.0))) continue;
-      CriticalSpeed c;
-      c.track = static_cast<int>(t);
-      c.Omega = W[k] - f0 * (W[k + 1] - W[k]) / (f1 - f0);  // (A6)
-      const Whirl w = std::abs(f0) < std::abs(f1) ? track.whirl[k] : track.whirl[k + 1];
-      c.whirl = w != Whirl::kNone ? w : track.label;
-      c.torsional = track.torsional;
-      out.push_back(c);
-    }
+  bool known = false;
+  for (double k : diagram.critical_orders) known = known || k == order;
+  if (!known) {
+    std::ostringstream s;
+    s << "critical_speeds: order " << order
+      << " was not computed; add it to CampbellOptions::critical_orders";
+    throw std::invalid_argument(s.str());
   }
-  std::sort(out.begin(), out.end(),
-            [](const CriticalSpeed& a, const CriticalSpeed& b) { return a.Omega < b.Omega; });
+  for (const CriticalSpeed& c : diagram.critical) {
+    if (c.order == order) out.push_back(c);
+  }
   return out;
 }
 

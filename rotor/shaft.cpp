@@ -51,6 +51,20 @@ void validate_section(const ShaftSection& s, std::size_t i) {
   require_positive(who, "shear modulus G", s.G, "Pa");
   require_positive(who, "density rho", s.rho, "kg/m^3");
   require_nonnegative(who, "damping time eta", s.eta, "s");
+  require_nonnegative(who, "shear coefficient", s.shear_coefficient, "");
+  if (s.shear_coefficient > 1.0)
+    fail(who, "shear coefficient must be <= 1", s.shear_coefficient, "");
+  if (s.shear_coefficient > 0.0 && s.beam != BeamTheory::kTimoshenko)
+    fail(who, "a shear coefficient needs the Timoshenko beam theory", s.shear_coefficient, "");
+  if (s.beam == BeamTheory::kTimoshenko && s.shear_coefficient == 0.0) {
+    const double nu = s.E / (2.0 * s.G) - 1.0;
+    if (!(nu > -1.0 && nu <= 0.5)) {
+      fail(who,
+           "Cowper's shear coefficient needs Poisson's ratio E / (2 G) - 1 in (-1, 0.5] (or give "
+           "the shear coefficient)",
+           nu, "");
+    }
+  }
   if (s.n_elements < 0) fail(who, "element count must be >= 0", s.n_elements, "");
   require_nonnegative(who, "max element length", s.max_element_length, "m");
 }
@@ -194,6 +208,8 @@ Rotor build_rotor(const RotorDefinition& definition) {
       p.G = sec.G;
       p.rho = sec.rho;
       p.eta = sec.eta;
+      p.theory = sec.beam;
+      p.kappa = sec.shear_coefficient;
       r.elements.push_back(p);
       r.element_section.push_back(static_cast<int>(s));
     }

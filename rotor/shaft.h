@@ -1,5 +1,6 @@
-// Shaft builder: sections of Euler-Bernoulli elements (beam_element.h), rigid disks and
-// spring-damper bearings on nodes, assembled into global sparse matrices of the linear rotor
+// Shaft builder: sections of Rayleigh, Euler-Bernoulli or Timoshenko elements (beam_element.h),
+// rigid disks and spring-damper bearings on nodes, assembled into global sparse matrices of the
+// linear rotor
 //
 //   (R1) M q'' + (D + Omega G) q' + (K + Omega K_c + Omega_dot N_B) q
 //          = f_u(gamma, Omega, Omega_dot) + f_ext                               [T 2.35, 2.39]
@@ -46,6 +47,8 @@ struct ShaftSection {
   double G = 8.08e10;               ///< shear modulus [Pa] (steel, E / (2 (1 + 0.3)))
   double rho = 7850.0;              ///< density [kg/m^3] (steel), > 0
   double eta = 0.0;                 ///< Kelvin-Voigt material damping time [s], >= 0
+  BeamTheory beam = BeamTheory::kRayleigh;  ///< bending theory of the elements (beam_element.h)
+  double shear_coefficient = 0.0;           ///< Timoshenko kappa [-] in (0, 1]; 0: Cowper's (E15)
   int n_elements = 0;               ///< element count; 0: use max_element_length
   double max_element_length = 0.0;  ///< [m]; used when n_elements == 0; both 0: one element
 };

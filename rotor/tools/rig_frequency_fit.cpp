@@ -379,7 +379,9 @@ int main() {
   auto criticals = [](const rr::RigData& rig) {
     std::vector<double> speeds;
     for (double n = 1900.0; n <= 2500.0; n += 2.0) speeds.push_back(rr::rpm(n));
-    const rr::CampbellDiagram d = rr::campbell(rr::build_rotor(rig_definition(rig)), speeds);
+    rr::CampbellOptions o;
+    o.critical_orders = {3.0};
+    const rr::CampbellDiagram d = rr::campbell(rr::build_rotor(rig_definition(rig)), speeds, o);
     std::string s;
     char buf[64];
     for (const rr::CriticalSpeed& c : rr::critical_speeds(d, 3.0)) {

@@ -214,3 +214,117 @@ TEST_CASE("rubsim modal writes HDF5 and CSV with the expected groups", "[app][mo
                    &err) == 1);
   CHECK_THAT(err, Contains("no `rotor` section"));
 }
+
+namespace {
+
+// A 51 kg disk (I_p = 0.2, I_d = 0.3 kg m^2) in the middle of a simply supported steel shaft
+// (L = 0.5 m, d = 20 mm) of density rho, supports of 1e13 N/m, free torsion.
+std::string heavy_disk(double rho) {
+  std::ostringstream s;
+  s << "rotor:\n  name: jeffcott\n  sections:\n"
+    << "    - {length: 0.25, outer_diameter: 0.02, rho: " << rho << ", n_elements: 2}\n"
+    << "    - {length: 0.25, outer_diameter: 0.02, rho: " << rho << ", n_elements: 2}\n"
+    << "  disks:\n    - {z: 0.25, mass: 51.0, J_p: 0.2, J_d: 0.3}\n"
+    << "  bearings:\n    - {node: 0, k: 1.0e13}\n    - {z: 0.5, k: 1.0e13}\n";
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE(
+    "rubsim modal: heavy disk on a shaft of negligible mass, standing table, Campbell tracks and "
+    "critical speeds against the closed form",
+    "[app][modal]") {
+  // Massless-shaft closed forms with the supports' flexibility (k_b = 1e13 N/m):
+  //   lateral  w = sqrt(k / m),        1 / k = L^3 / (48 E I) + 1 / (2 k_b)
+  //   tilt     I_d w^2 -/+ I_p Omega w - k_theta = 0,  1 / k_theta = L / (12 E I) + 2 / (k_b L^2)
+  //   critical speeds: w_lat (forward and backward), sqrt(k_theta / (I_d +/- I_p)).
+  // The shaft's mass shifts them by at most (w / w_shaft)^2 (Dunkerley), w_shaft of the shaft
+  // alone pinned-pinned (n half waves: E I k^4 / (rho A + rho I k^2), k = n pi / L).
+  const double L = 0.5, d = 0.02, E = 2.1e11, m = 51.0, I_p = 0.2, I_d = 0.3, k_b = 1e13;
+  const double I = kPi * std::pow(d, 4) / 64, A = kPi * d * d / 4;
+  const double k_lat = 1.0 / (L * L * L / (48 * E * I) + 1.0 / (2 * k_b));
+  const double k_th = 1.0 / (L / (12 * E * I) + 2.0 / (k_b * L * L));
+  const double w_lat = std::sqrt(k_lat / m), w_tilt = std::sqrt(k_th / I_d);
+  auto tilt = [&](double Omega, double s) {
+    return (s * I_p * Omega + std::sqrt(I_p * I_p * Omega * Omega + 4 * I_d * k_th)) / (2 * I_d);
+  };
+  for (double ratio : {1e-3, 1e-4, 1e-5, 1e-6}) {
+    const double rho = 7850.0 * ratio;
+    auto w_shaft = [&](int n) {
+      const double k = n * kPi / L;
+      return std::sqrt(E * I * std::pow(k, 4) / (rho * A + rho * I * k * k));
+    };
+    const double tol_lat = std::pow(w_lat / w_shaft(1), 2) + 1e-9;
+    const double tol_tilt = std::pow(w_tilt / w_shaft(2), 2) + 1e-9;
+    INFO("density " << rho << " kg/m^3");
+    const RotorScenario s = parse_rotor_scenario(heavy_disk(rho), "heavy_disk.yaml");
+    ModalSettings settings;
+    settings.speeds_rpm = parse_speed_range("0:7000:3");  // coarse: 0, 3500, 7000 rpm
+    settings.modes = 4;
+    const ModalResult r = analyse_modal(s, settings);
+    // Standing table: per plane lateral, then tilt.
+    std::vector<double> x;
+    for (const rotor::Mode& mode : r.standing)
+      if (mode.kind == rotor::ModeKind::kBendingX) x.push_back(mode.omega);
+    REQUIRE(x.size() >= 2);
+    CHECK(std::abs(x[0] / w_lat - 1) <= tol_lat);
+    CHECK(std::abs(x[1] / w_tilt - 1) <= tol_tilt);
+    // Campbell: 2 lateral tracks, a backward and a forward tilt track, undamped.
+    REQUIRE(r.campbell.tracks.size() == 4);
+    CHECK(r.warnings.empty());
+    int n_lat = 0;
+    for (const rotor::CampbellTrack& t : r.campbell.tracks) {
+      const bool lateral = std::abs(t.omega[0] / w_lat - 1) <= tol_lat;
+      n_lat += lateral;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double Omega = r.campbell.speeds[k];
+        CHECK(std::abs(t.zeta[k]) <= 1e-9);
+        const double exact =
+            lateral ? w_lat : tilt(Omega, t.label == rotor::Whirl::kForward ? 1.0 : -1.0);
+        CHECK(std::abs(t.omega[k] / exact - 1) <= (lateral ? tol_lat : tol_tilt));
+      }
+    }
+    CHECK(n_lat == 2);
+    REQUIRE(r.critical.size() == 4);
+    CHECK(std::abs(r.critical[0].Omega / w_lat - 1) <= tol_lat);
+    CHECK(std::abs(r.critical[1].Omega / w_lat - 1) <= tol_lat);
+    CHECK(std::abs(r.critical[2].Omega / std::sqrt(k_th / (I_d + I_p)) - 1) <= tol_tilt);
+    CHECK(std::abs(r.critical[3].Omega / std::sqrt(k_th / (I_d - I_p)) - 1) <= tol_tilt);
+    // The printed report: the free torsion's rigid-body pair as a note, no warning.
+    std::ostringstream out;
+    print_modal(out, s, r);
+    CHECK_THAT(out.str(), Contains("note: campbell: 2 eigenvalues at s = 0"));
+    CHECK_THAT(out.str(), !Contains("warning:"));
+  }
+}
+
+TEST_CASE("rotor section: beam theory and shear coefficient per section", "[app][modal]") {
+  const std::string head = "rotor:\n  sections:\n    - {length: 0.1, outer_diameter: 0.05, ";
+  // Default: the Rayleigh element, bit for bit the element without the key.
+  const RotorScenario a = parse_rotor_scenario(head + "n_elements: 2}\n", "a.yaml");
+  const RotorScenario b = parse_rotor_scenario(head + "n_elements: 2, beam: rayleigh}\n", "b.yaml");
+  CHECK(a.definition.sections[0].beam == rotor::BeamTheory::kRayleigh);
+  CHECK(Eigen::MatrixXd(a.rotor.matrices.M - b.rotor.matrices.M).norm() == 0.0);
+  const RotorScenario t = parse_rotor_scenario(
+      head + "n_elements: 2, beam: timoshenko, shear_coefficient: 0.8}\n", "t.yaml");
+  CHECK(t.definition.sections[0].beam == rotor::BeamTheory::kTimoshenko);
+  CHECK(t.rotor.elements[0].kappa == 0.8);
+  const RotorScenario e = parse_rotor_scenario(head + "beam: euler-bernoulli}\n", "e.yaml");
+  CHECK(e.rotor.elements[0].theory == rotor::BeamTheory::kEulerBernoulli);
+  // Bad values: file:line:col, the section and the quantity.
+  CHECK_THAT(rotor_error(head + "beam: timoshenk}\n"),
+             StartsWith("bad.yaml:3:53: rotor: sections[0]: beam: expected one of rayleigh, "
+                        "euler-bernoulli, timoshenko") &&
+                 Contains("did you mean 'timoshenko'"));
+  CHECK_THAT(rotor_error(head + "shear_coefficient: 0.8}\n"),
+             StartsWith("bad.yaml:3:66: rotor: sections[0]: shear_coefficient") &&
+                 Contains("needs 'beam: timoshenko'"));
+  CHECK_THAT(rotor_error(head + "beam: timoshenko, shear_coefficient: 1.5}\n"),
+             StartsWith("bad.yaml:3:84: rotor: sections[0]: shear_coefficient") &&
+                 Contains("must be in (0, 1], got 1.5"));
+  CHECK_THAT(rotor_error(head + "beam: timoshenko, G: 5.0e10}\n"),
+             StartsWith("bad.yaml:3:7: rotor 'rotor': shaft section 0: Cowper's shear "
+                        "coefficient needs Poisson's ratio") &&
+                 Contains("got 1.1"));
+}

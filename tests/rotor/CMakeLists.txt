@@ -1,7 +1,8 @@
 # tests of rotor/
 rubsim_add_test(test_rotor_beam_element SOURCES test_beam_element.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_shaft SOURCES test_shaft.cpp LIBS rubsim_rotor)
-rubsim_add_test(test_rotor_modal SOURCES test_modal.cpp test_friswell.cpp LIBS rubsim_rotor)
+rubsim_add_test(test_rotor_modal SOURCES test_modal.cpp test_modal_textbook.cpp test_friswell.cpp
+                LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_rigs SOURCES test_rigs.cpp LIBS rubsim_rotor)
 rubsim_add_test(test_rotor_linear SOURCES test_linear_rotor.cpp LIBS rubsim_rotor)
 # The rotor as an engine element; test_rotor_alloc.cpp uses the allocation counter.

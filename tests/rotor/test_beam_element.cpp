@@ -3,6 +3,7 @@
 // from the DOF definitions (beta_x = -du_y/dz, beta_y = +du_x/dz).
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "rotor/beam_element.h"
 #include "tests/support/tolerances.h"
@@ -191,4 +192,79 @@ TEST_CASE("beam element: rigid-body mass and inertia of one element", "[rotor][e
   // Gyroscopic coupling of the two tilts: the polar inertia rho I_p L.
   CHECK(R.col(2).dot(rr::gyroscopic_e(p) * R.col(3)) ==
         Approx(p.rho * c.I_p * L).epsilon(tol::kRotorElementQuadrature));
+}
+
+TEST_CASE("beam element: Timoshenko and Euler-Bernoulli options keep symmetry and rigid modes",
+          "[rotor][element][timoshenko]") {
+  for (rr::BeamTheory theory : {rr::BeamTheory::kEulerBernoulli, rr::BeamTheory::kTimoshenko}) {
+    BeamElementProperties p = hollow_steel(0.05);  // short and thick: Phi = 0.5
+    p.theory = theory;
+    CHECK(rel_asym(rr::mass_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_asym(rr::stiffness_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_sym(rr::gyroscopic_e(p)) <= tol::kRotorElementSymmetry);
+    CHECK(rel_sym(rr::circulatory_e(p)) <= tol::kRotorElementSymmetry);
+    // The rigid motions (with beta = du/dz, no shear strain) are in the null space of K.
+    const Eigen::Matrix<double, kElementDofs, 5> R = rigid_modes(p.L);
+    const ElementMatrix K = rr::stiffness_e(p);
+    CHECK((K * R).norm() <= tol::kRotorElementNullSpace * K.norm() * R.norm());
+    // Translational mass of a rigid translation is rho A L whatever the theory.
+    const rr::CrossSection c = rr::cross_section(p.outer_diameter, p.inner_diameter);
+    const double m = R.col(0).dot(rr::mass_e(p) * R.col(0));
+    CHECK(std::abs(m - p.rho * c.A * p.L) <= tol::kRotorElementQuadrature * m);
+  }
+  // Euler-Bernoulli: no rotary inertia, the same gyroscopic matrix as the default.
+  BeamElementProperties eb = hollow_steel(0.1), ray = hollow_steel(0.1);
+  eb.theory = rr::BeamTheory::kEulerBernoulli;
+  CHECK(rr::rotary_mass_e(eb).norm() == 0.0);
+  CHECK((rr::gyroscopic_e(eb) - rr::gyroscopic_e(ray)).norm() == 0.0);
+  // Timoshenko: the gyroscopic block is the rotary inertia with I_p = 2 I (E14).
+  BeamElementProperties ti = hollow_steel(0.05);
+  ti.theory = rr::BeamTheory::kTimoshenko;
+  const ElementMatrix Mr = rr::rotary_mass_e(ti), G = rr::gyroscopic_e(ti);
+  // Entry (u_x a, u_y b) of G is rho I_p times the Hermite entry (w_a, w_b) of (E14), entry
+  // (u_y a, u_y b) of M_r rho I times the same.
+  CHECK(std::abs(G(0, 6) - 2.0 * Mr(1, 6)) <= tol::kRotorElementQuadrature * std::abs(Mr(1, 6)));
+}
+
+TEST_CASE("beam element: Timoshenko cantilever tip deflection P L^3 / (3 E I) + P L / (kappa G A)",
+          "[rotor][element][timoshenko]") {
+  // One element is exact for a tip load (cubic bending, constant shear).
+  BeamElementProperties p = hollow_steel(0.06);
+  p.theory = rr::BeamTheory::kTimoshenko;
+  const rr::CrossSection c = rr::cross_section(p.outer_diameter, p.inner_diameter);
+  const double kappa = rr::shear_coefficient(p);
+  const ElementMatrix K = rr::stiffness_e(p);
+  // Free DOFs of node b in the x plane: u_x (5), beta_y (8); load P on u_x.
+  Eigen::Matrix2d Kbb;
+  Kbb << K(5, 5), K(5, 8), K(8, 5), K(8, 8);
+  const double P = 1000.0;
+  const Eigen::Vector2d u = Kbb.solve(Eigen::Vector2d(P, 0.0));
+  const double exact = P * std::pow(p.L, 3) / (3 * p.E * c.I) + P * p.L / (kappa * p.G * c.A);
+  CHECK(std::abs(u(0) - exact) <= tol::kRotorElementQuadrature * 10.0 * exact);
+  // Tip rotation P L^2 / (2 E I): shear does not rotate the section.
+  const double rot = P * p.L * p.L / (2 * p.E * c.I);
+  CHECK(std::abs(u(1) - rot) <= tol::kRotorElementQuadrature * 10.0 * rot);
+  // The shear part matters here (thick and short).
+  CHECK(P * p.L / (kappa * p.G * c.A) > 0.1 * exact);
+}
+
+TEST_CASE("beam element: Cowper's shear coefficient of circular tubes",
+          "[rotor][element][timoshenko]") {
+  // Solid: 6 (1 + nu) / (7 + 6 nu); thin-walled tube (m -> 1): 2 (1 + nu) / (4 + 3 nu)
+  // [Cowper, J. Appl. Mech. 33 (1966) 335, Table 1].
+  for (double nu : {0.0, 0.3, 0.5}) {
+    CHECK(rr::cowper_shear_coefficient(nu, 0.1, 0.0) == Approx(6 * (1 + nu) / (7 + 6 * nu)));
+    CHECK(rr::cowper_shear_coefficient(nu, 0.1, 0.1) == Approx(2 * (1 + nu) / (4 + 3 * nu)));
+  }
+  BeamElementProperties p = hollow_steel(0.1);
+  p.theory = rr::BeamTheory::kTimoshenko;
+  CHECK(rr::shear_coefficient(p) ==
+        Approx(rr::cowper_shear_coefficient(p.E / (2 * p.G) - 1, 0.04, 0.01)));
+  p.kappa = 0.75;
+  CHECK(rr::shear_coefficient(p) == 0.75);
+  // Phi = 12 E I / (kappa G A L^2); zero for the other theories.
+  const rr::CrossSection c = rr::cross_section(p.outer_diameter, p.inner_diameter);
+  CHECK(rr::shear_parameter(p) == Approx(12 * p.E * c.I / (0.75 * p.G * c.A * p.L * p.L)));
+  p.theory = rr::BeamTheory::kRayleigh;
+  CHECK(rr::shear_parameter(p) == 0.0);
 }

@@ -206,6 +206,14 @@ constexpr double kRotorConvergenceOrder = 0.3;
 /// density 1e-3 kg/m^3 (shaft mass ~1e-8 of the disk): measured <= 2.2e-7 (eigensolver round-off
 /// in the first-order form); 1e-6.
 constexpr double kRotorMasslessShaft = 1e-6;
+/// Round-off of the shift-invert eigensolution (rotor/modal.h (A1a), (A3a)) of a heavy disk on a
+/// shaft of negligible mass on 1e13 N/m supports (spectrum spread 1e8), relative, on top of the
+/// physical bound of the shaft's mass: a million times eps, far below every effect tested;
+/// measured <= MEASURED.
+constexpr double kRotorMasslessRoundOff = 1e-9;
+/// Critical speeds root-found (A6) to |dOmega| <= 1e-10 Omega from two different speed grids:
+/// 100 times the iteration's stop; measured <= MEASURED.
+constexpr double kRotorCriticalRoot = 1e-8;
 /// Spinning pinned-pinned Rayleigh shaft, 48 elements, against the exact whirl frequencies: the
 /// 1e-5 of the validation; measured 1.8e-8.
 constexpr double kRotorRayleighShaft = 1e-5;
