@@ -314,14 +314,14 @@ TEST_CASE("rotor section: beam theory and shear coefficient per section", "[app]
   CHECK(e.rotor.elements[0].theory == rotor::BeamTheory::kEulerBernoulli);
   // Bad values: file:line:col, the section and the quantity.
   CHECK_THAT(rotor_error(head + "beam: timoshenk}\n"),
-             StartsWith("bad.yaml:3:53: rotor: sections[0]: beam: expected one of rayleigh, "
+             StartsWith("bad.yaml:3:49: rotor: sections[0]: beam: expected one of rayleigh, "
                         "euler-bernoulli, timoshenko") &&
                  Contains("did you mean 'timoshenko'"));
   CHECK_THAT(rotor_error(head + "shear_coefficient: 0.8}\n"),
-             StartsWith("bad.yaml:3:66: rotor: sections[0]: shear_coefficient") &&
+             StartsWith("bad.yaml:3:62: rotor: sections[0]: shear_coefficient") &&
                  Contains("needs 'beam: timoshenko'"));
   CHECK_THAT(rotor_error(head + "beam: timoshenko, shear_coefficient: 1.5}\n"),
-             StartsWith("bad.yaml:3:84: rotor: sections[0]: shear_coefficient") &&
+             StartsWith("bad.yaml:3:80: rotor: sections[0]: shear_coefficient") &&
                  Contains("must be in (0, 1], got 1.5"));
   CHECK_THAT(rotor_error(head + "beam: timoshenko, G: 5.0e10}\n"),
              StartsWith("bad.yaml:3:7: rotor 'rotor': shaft section 0: Cowper's shear "

@@ -2,6 +2,7 @@
 // sign convention of the rotations, and an oracle: Gauss quadrature of shape functions built here
 // from the DOF definitions (beta_x = -du_y/dz, beta_y = +du_x/dz).
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -238,7 +239,7 @@ TEST_CASE("beam element: Timoshenko cantilever tip deflection P L^3 / (3 E I) + 
   Eigen::Matrix2d Kbb;
   Kbb << K(5, 5), K(5, 8), K(8, 5), K(8, 8);
   const double P = 1000.0;
-  const Eigen::Vector2d u = Kbb.solve(Eigen::Vector2d(P, 0.0));
+  const Eigen::Vector2d u = Kbb.inverse() * Eigen::Vector2d(P, 0.0);
   const double exact = P * std::pow(p.L, 3) / (3 * p.E * c.I) + P * p.L / (kappa * p.G * c.A);
   CHECK(std::abs(u(0) - exact) <= tol::kRotorElementQuadrature * 10.0 * exact);
   // Tip rotation P L^2 / (2 E I): shear does not rotate the section.

@@ -358,36 +358,61 @@ TEST_CASE(
   CHECK(rel(crit[1].Omega, W_f) <= tol::kRotorRayleighShaft);
 }
 
-TEST_CASE("modal textbook: Campbell on a coarse grid equals the fine grid at the grid speeds",
-          "[rotor][modal][textbook]") {
-  // The overhung rotor of negligible shaft mass: on 3 speeds the backward tilt track falls and
-  // the forward one rises by a factor of 2 between grid speeds, and tracks cross.
-  Overhung oh;
-  oh.rho = 1e-3 * kSteel;
-  const rr::Rotor r = oh.rotor();
-  const double top = 4000.0 * kPi / 30.0;  // 4000 rpm
+namespace {
+
+// Coarse (3 speeds) against fine (41 speeds) Campbell diagram over [0, top]: the same
+// eigenproblem at the common speeds, so equal to round-off, and the same root-found critical
+// speeds. Returns the number of speeds the coarse diagram added.
+std::size_t check_coarse_equals_fine(const rr::Rotor& r, double top, int n_modes) {
   rr::CampbellOptions o;
-  o.n_modes = 4;
+  o.n_modes = n_modes;
   const rr::CampbellDiagram coarse = rr::campbell(r, linspace(0.0, top, 3), o);
   const rr::CampbellDiagram fine = rr::campbell(r, linspace(0.0, top, 41), o);
-  REQUIRE(coarse.tracks.size() == 4);
-  REQUIRE(fine.tracks.size() == 4);
+  REQUIRE(coarse.tracks.size() == static_cast<std::size_t>(n_modes));
+  REQUIRE(fine.tracks.size() == coarse.tracks.size());
   CHECK(coarse.warnings.empty());
-  for (std::size_t t = 0; t < 4; ++t) {
+  for (std::size_t t = 0; t < coarse.tracks.size(); ++t) {
     CHECK(coarse.tracks[t].label == fine.tracks[t].label);
     for (std::size_t k = 0; k < 3; ++k) {
       INFO("track " << t << " speed " << k);
-      // The same eigenproblem at the same speed: equal to round-off.
       CHECK(rel(coarse.tracks[t].omega[k], fine.tracks[t].omega[20 * k]) <= tol::kRotorRoundOff);
       CHECK(coarse.tracks[t].whirl[k] == fine.tracks[t].whirl[20 * k]);
     }
   }
-  const std::vector<rr::CriticalSpeed> a = rr::critical_speeds(coarse),
-                                       b = rr::critical_speeds(fine);
+  const std::vector<rr::CriticalSpeed> a = rr::critical_speeds(coarse);
+  const std::vector<rr::CriticalSpeed> b = rr::critical_speeds(fine);
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     CHECK(a[i].track == b[i].track);
     CHECK(rel(a[i].Omega, b[i].Omega) <= tol::kRotorCriticalRoot);
+  }
+  return coarse.refined.size();
+}
+
+}  // namespace
+
+TEST_CASE("modal textbook: Campbell on a coarse grid equals the fine grid at the grid speeds",
+          "[rotor][modal][textbook]") {
+  SECTION("overhung disk on a shaft of negligible mass, 0 to 4000 rpm") {
+    // The backward tilt track falls by a quarter, the forward one rises by 40 % between grid
+    // speeds.
+    Overhung oh;
+    oh.rho = 1e-3 * kSteel;
+    check_coarse_equals_fine(oh.rotor(), 4000.0 * kPi / 30.0, 4);
+  }
+  SECTION("two disks on orthotropic damped bearings, internal damping, 0 to 3000 rad/s") {
+    // The falling backward track of the third pair crosses the torsion track, others veer: the
+    // coarse grid is bisected where the MAC would be ambiguous.
+    rr::RotorDefinition def = rt::uniform_beam(0.6, 0.02, 12);
+    def.sections[0].eta = 1e-4;
+    def.disks.push_back(rr::disk_from_geometry(4, 0.15, 0.02, 0.02, kSteel));
+    def.disks.push_back(rr::disk_from_geometry(9, 0.10, 0.02, 0.03, kSteel));
+    for (int n : {0, 12}) {
+      rr::Bearing b = rr::isotropic_bearing(n, 1e6, 150.0);
+      b.k_yy = 1.5e6;
+      def.bearings.push_back(b);
+    }
+    CHECK(check_coarse_equals_fine(rr::build_rotor(def), 3000.0, 8) > 0);
   }
 }
 

@@ -209,10 +209,11 @@ constexpr double kRotorMasslessShaft = 1e-6;
 /// Round-off of the shift-invert eigensolution (rotor/modal.h (A1a), (A3a)) of a heavy disk on a
 /// shaft of negligible mass on 1e13 N/m supports (spectrum spread 1e8), relative, on top of the
 /// physical bound of the shaft's mass: a million times eps, far below every effect tested;
-/// measured <= MEASURED.
+/// measured: the deviations from the closed forms scale with the density to 3 digits from 1e-3
+/// to 1e-6 of steel (5.9e-6 to 5.9e-9, all of it the shaft's mass), damping ratios <= 3.3e-15.
 constexpr double kRotorMasslessRoundOff = 1e-9;
 /// Critical speeds root-found (A6) to |dOmega| <= 1e-10 Omega from two different speed grids:
-/// 100 times the iteration's stop; measured <= MEASURED.
+/// 100 times the iteration's stop; measured <= 4.1e-13.
 constexpr double kRotorCriticalRoot = 1e-8;
 /// Spinning pinned-pinned Rayleigh shaft, 48 elements, against the exact whirl frequencies: the
 /// 1e-5 of the validation; measured 1.8e-8.
