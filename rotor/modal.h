@@ -31,7 +31,8 @@
 //        |s|. Filters, relative to c: |s^| below 100 sqrt(eps max(1, ||B||_inf)) (~1.5e-6: the
 //        spread of a rigid-body Jordan block at s = 0) is a rigid-body eigenvalue; |mu| below
 //        1e-12 (|s| > 1e12 c) is not resolved; both are counted and reported
-//        (CampbellDiagram::notes, ::warnings), never silently dropped
+//        (CampbellDiagram::notes, ::warnings), never silently dropped; a reciprocal condition
+//        of Q^(sigma^) below 1e-10 is reported as an ill-conditioned model
 //   (A4) whirl of a mode x (time dependence e^{i omega t}, omega > 0) from the orbit of the node
 //        translations X = x_ux, Y = x_uy: z = u_x + i u_y = (X + iY)/2 e^{i omega t}
 //        + conj(X - iY)/2 e^{-i omega t}; forward (with the spin, +z) when

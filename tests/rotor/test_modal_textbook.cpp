@@ -217,7 +217,6 @@ TEST_CASE(
     const rr::CampbellDiagram c = rr::campbell(r, speeds, o);
     REQUIRE(c.tracks.size() == 4);
     CHECK(c.warnings.empty());
-    for (const std::string& w : c.warnings) INFO("warning: " << w);
     REQUIRE(c.notes.size() == 1);  // the free torsion's s = 0 pair
     int n_lateral = 0, n_tilt_f = 0, n_tilt_b = 0;
     for (const rr::CampbellTrack& t : c.tracks) {
@@ -502,4 +501,25 @@ TEST_CASE(
     const double k = n * kPi / L;
     CHECK(rel(w_eb[n - 1], k * k * std::sqrt(E * I / (rho * A))) <= tol::kRotorBeamFrequency);
   }
+}
+
+TEST_CASE("modal textbook: removed eigenvalues and ill-conditioned models are reported",
+          "[rotor][modal][textbook]") {
+  Jeffcott j;
+  j.rho = 1e-3 * kSteel;
+  rr::CampbellOptions o;
+  o.n_modes = 4;
+  // Free torsion: one standing rigid-body mode, its s = 0 pair removed at every speed (a note).
+  const rr::CampbellDiagram c = rr::campbell(j.rotor(), {0.0, 100.0}, o);
+  REQUIRE(c.notes.size() == 1);
+  CHECK_THAT(c.notes[0], Catch::Matchers::StartsWith("campbell: 2 eigenvalues at s = 0"));
+  CHECK(c.warnings.empty());
+  // Supports of 1e25 N/m: Q(c) has a reciprocal condition ~ c^2 m / k_b ~ 1e-19 (a warning).
+  rr::RotorDefinition def = j.rotor().definition;
+  for (rr::Bearing& b : def.bearings) b.k_xx = b.k_yy = 1e25;
+  const rr::CampbellDiagram bad = rr::campbell(rr::build_rotor(def), {0.0}, o);
+  bool ill = false;
+  for (const std::string& w : bad.warnings)
+    ill = ill || w.find("ill-conditioned") != std::string::npos;
+  CHECK(ill);
 }
