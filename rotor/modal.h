@@ -31,8 +31,7 @@
 //        |s|. Filters, relative to c: |s^| below 100 sqrt(eps max(1, ||B||_inf)) (~1.5e-6: the
 //        spread of a rigid-body Jordan block at s = 0) is a rigid-body eigenvalue; |mu| below
 //        1e-12 (|s| > 1e12 c) is not resolved; both are counted and reported
-//        (CampbellDiagram::notes, ::warnings), never silently dropped; a reciprocal condition
-//        of Q^(sigma^) below 1e-10 is reported as an ill-conditioned model
+//        (CampbellDiagram::notes, ::warnings), never silently dropped
 //   (A4) whirl of a mode x (time dependence e^{i omega t}, omega > 0) from the orbit of the node
 //        translations X = x_ux, Y = x_uy: z = u_x + i u_y = (X + iY)/2 e^{i omega t}
 //        + conj(X - iY)/2 e^{-i omega t}; forward (with the spin, +z) when
@@ -139,7 +138,7 @@ struct CampbellDiagram {
   std::vector<CriticalSpeed> critical;  ///< (A6) for every order, ordered by order, then Omega
   std::vector<std::string> notes;       ///< expected removals (the rigid-body eigenvalues)
   std::vector<std::string> warnings;    ///< unexpected removals, unresolved eigenvalues,
-                                        ///< ambiguous tracking, ill-conditioned models
+                                        ///< ambiguous tracking
 };
 
 /// (A3-A6) Campbell diagram of the full rotor, with the critical speeds. Throws

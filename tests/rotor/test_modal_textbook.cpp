@@ -503,7 +503,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("modal textbook: removed eigenvalues and ill-conditioned models are reported",
+TEST_CASE("modal textbook: removed eigenvalues are reported; supports of 1e25 N/m stay exact",
           "[rotor][modal][textbook]") {
   Jeffcott j;
   j.rho = 1e-3 * kSteel;
@@ -514,12 +514,15 @@ TEST_CASE("modal textbook: removed eigenvalues and ill-conditioned models are re
   REQUIRE(c.notes.size() == 1);
   CHECK_THAT(c.notes[0], Catch::Matchers::StartsWith("campbell: 2 eigenvalues at s = 0"));
   CHECK(c.warnings.empty());
-  // Supports of 1e25 N/m: Q(c) has a reciprocal condition ~ c^2 m / k_b ~ 1e-19 (a warning).
+  // Supports of 1e25 N/m (Q(c) spans 1e19 in scale): still the closed form
+  // w = sqrt(k / m), 1 / k = L^3 / (48 E I) + 1 / (2 k_b), within the shaft's mass effect, every
+  // backward error (A3b) below 1e-8, so no warning.
   rr::RotorDefinition def = j.rotor().definition;
   for (rr::Bearing& b : def.bearings) b.k_xx = b.k_yy = 1e25;
-  const rr::CampbellDiagram bad = rr::campbell(rr::build_rotor(def), {0.0}, o);
-  bool ill = false;
-  for (const std::string& w : bad.warnings)
-    ill = ill || w.find("ill-conditioned") != std::string::npos;
-  CHECK(ill);
+  const rr::CampbellDiagram stiff = rr::campbell(rr::build_rotor(def), {0.0}, o);
+  CHECK(stiff.warnings.empty());
+  const double k = 1.0 / (j.L * j.L * j.L / (48 * j.EI()) + 1.0 / (2 * 1e25));
+  const double w_lat = std::sqrt(k / j.m);
+  const double tol_lat = std::pow(w_lat / j.omega_shaft(1), 2) + tol::kRotorMasslessRoundOff;
+  CHECK(rel(stiff.tracks[0].omega[0], w_lat) <= tol_lat);
 }
