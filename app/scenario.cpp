@@ -43,8 +43,8 @@ struct Place {
 class ScenarioReader {
  public:
   ScenarioReader(const std::string& text, const std::string& source,
-                 const ScenarioOverrides& overrides)
-      : text_(text), source_(source), overrides_(overrides) {}
+                 const ScenarioOverrides& overrides, std::vector<ScenarioRotor>* rotors = nullptr)
+      : text_(text), source_(source), overrides_(overrides), rotors_(rotors) {}
 
   Model read() {
     const YAML::Node root = load_scenario(source_, text_, "at least a `bodies` section");
@@ -381,7 +381,8 @@ class ScenarioReader {
                              "' exists already");
     body_names_.insert(r.name);
     try {
-      rotor::add_rotor(builder_, r.name, r.rotor, r.speed);
+      const rotor::RotorHandle h = rotor::add_rotor(builder_, r.name, r.rotor, r.speed);
+      if (rotors_ != nullptr) rotors_->push_back({r.name, h.body, r.rotor, h.linear});
     } catch (const std::invalid_argument& e) {
       source_.fail(mark, e.what());
     }
@@ -412,6 +413,8 @@ class ScenarioReader {
       source_.fail(mark, std::string("rub_scenario: ") + e.what());
     }
     body_names_.insert("rotor");
+    if (rotors_ != nullptr)
+      rotors_->push_back({"rotor", sc.rig.handle.body, sc.rig.rotor, sc.rig.handle.linear});
     for (int i = 0; i < sc.rig.rotor.n_nodes; ++i)
       if (sc.rig.handle.node_frame[static_cast<size_t>(i)] >= 0)
         add_frame_name("rotor/node" + std::to_string(i), mark);
@@ -512,6 +515,7 @@ class ScenarioReader {
   const std::string& text_;
   Source source_;
   ScenarioOverrides overrides_;
+  std::vector<ScenarioRotor>* rotors_;  ///< where the rotors added go (null: nowhere)
   ModelBuilder builder_;
   YAML::Mark dt_mark_ = YAML::Mark::null_mark(), output_mark_ = YAML::Mark::null_mark();
   std::set<std::string> body_names_, spring_names_, load_names_, joint_names_, contact_names_;
@@ -524,6 +528,12 @@ class ScenarioReader {
 Model parse_scenario(const std::string& text, const std::string& source,
                      const ScenarioOverrides& overrides) {
   return ScenarioReader(text, source, overrides).read();
+}
+
+Model parse_scenario(const std::string& text, const std::string& source,
+                     std::vector<ScenarioRotor>& rotors) {
+  rotors.clear();
+  return ScenarioReader(text, source, {}, &rotors).read();
 }
 
 Model read_scenario(const std::string& path, const ScenarioOverrides& overrides) {
@@ -546,8 +556,63 @@ std::string default_output_path(const std::string& scenario_path) {
 
 namespace scenario_yaml {
 
+namespace {
+
+/// The keys of a `table` read from a file: a column map's (docs/measurement-format.md) with one
+/// `column`.
+Strings table_file_keys() {
+  return {"kind", "file", "column", "format", "delimiter", "decimal", "comment", "time", "rate",
+          "start", "time_offset", "nan"};
+}
+
+/// (F6) from a measured record: `file` is a column map (.yaml, .yml; `column` names one of its
+/// quantities) or the data file itself (CSV or HDF5; `column` is a column of the map's format).
+/// Paths are relative to the scenario file's folder. The record's rows, in SI units, are the
+/// table's points.
+void read_table_file(const MapReader& m, Dimension dimension, TimeFunction& f) {
+  const std::string base = std::filesystem::path(m.source().name()).parent_path().string();
+  const std::string file = m.text("file");
+  const bool is_map = file.size() > 5 && (file.rfind(".yaml") == file.size() - 5 ||
+                                          file.rfind(".yml") == file.size() - 4);
+  ColumnMap map;
+  try {
+    if (is_map) {
+      for (const std::string& key : table_file_keys())
+        if (key != "kind" && key != "file" && key != "column" && m.has(key))
+          m.fail(key, "", "belongs in the column map '" + file + "' (`file` names a map)");
+      const std::string quantity = m.text("column");
+      std::string path = file;
+      if (!std::filesystem::path(file).is_absolute() && !base.empty())
+        path = (std::filesystem::path(base) / file).lexically_normal().string();
+      map = read_column_map(path);
+      const ColumnSpec* c = map.find(quantity);
+      if (c == nullptr) {
+        std::string names;
+        for (const ColumnSpec& q : map.columns) names += (names.empty() ? "" : ", ") + q.quantity;
+        m.fail("column", "", "the column map '" + file + "' has no quantity '" + quantity +
+                                 "'; quantities: " + names);
+      }
+      if (dimension != Dimension::kAny && c->dimension != dimension)
+        m.fail("column", "", "quantity '" + quantity + "' of '" + file + "' is not " +
+                                 "in units of " + si_unit(dimension) + " (its unit: " +
+                                 (c->unit.empty() ? si_unit(c->dimension) : c->unit) + ")");
+      const ColumnSpec keep = *c;
+      map.columns = {keep};
+    } else {
+      map = read_column_map(m, base, false, dimension, "value");
+    }
+    const MeasuredRecord rec = read_measured(map);
+    f.table_t = rec.t;
+    f.table_f = rec.columns.front().v;
+  } catch (const MeasurementError& e) {
+    m.fail("file", "", e.what());
+  }
+}
+
+}  // namespace
+
 TimeFunction read_time_function(const MapReader& owner, const std::string& key,
-                                const Strings& extra_keys) {
+                                const Strings& extra_keys, Dimension dimension) {
   const MapReader m = owner.sub(key);
   TimeFunction f;
   const std::string kind =
@@ -557,6 +622,7 @@ TimeFunction read_time_function(const MapReader& owner, const std::string& key,
                        : kind == "ramp"   ? Strings{"kind", "a", "t0", "T"}
                        : kind == "sine"   ? Strings{"kind", "a", "t0", "frequency", "phase"}
                        : kind == "pulse"  ? Strings{"kind", "a", "t0", "T"}
+                       : m.has("file")    ? table_file_keys()
                                           : Strings{"kind", "t", "f"};
   Strings allowed = keys;
   allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
@@ -574,7 +640,10 @@ TimeFunction read_time_function(const MapReader& owner, const std::string& key,
     f.frequency = m.number("frequency", "Hz");
     f.phase = m.number("phase", "rad", 0.0);
   }
-  if (kind == "table") {
+  if (kind == "table" && m.has("file")) {
+    f.kind = TimeFunctionKind::kTable;
+    read_table_file(m, dimension, f);
+  } else if (kind == "table") {
     f.kind = TimeFunctionKind::kTable;
     f.table_t = m.numbers("t", "s", {});
     f.table_f = m.numbers("f", "-", {});

@@ -1,5 +1,6 @@
 # tests of app/: the scenario reader and the `rubsim` program.
-rubsim_add_test(test_app SOURCES test_scenario.cpp test_modal.cpp test_twin.cpp LIBS rubsim_app_lib rubsim_test_support)
+rubsim_add_test(test_app SOURCES test_scenario.cpp test_modal.cpp test_twin.cpp test_measurement.cpp
+                LIBS rubsim_app_lib rubsim_test_support rubsim::hdf5)
 target_compile_definitions(test_app PRIVATE RUBSIM_EXE="$<TARGET_FILE:rubsim>"
                            RUBSIM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_app rubsim)
@@ -68,3 +69,6 @@ file(GLOB rubsim_study_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/st
 add_test(NAME app_check_examples
          COMMAND rubsim check ${rubsim_example_scenarios} ${rubsim_study_files})
 set_tests_properties(app_check_examples PROPERTIES TIMEOUT 120 LABELS example)
+
+# examples/README.md's "what to look for" of every example scenario, asserted.
+rubsim_add_test(test_app_examples SOURCES test_examples.cpp LIBS rubsim_app_lib rubsim_test_support)

@@ -23,6 +23,17 @@ constexpr double kCondensation = 1e-12;
 /// The accuracy the fclib replays must reach, the Siconos measure (Q6) [-]: issue 7's target.
 constexpr double kFclibError = 1e-8;
 
+// ---- contacts: geometry kernels (contacts/geometry.h), test_geometry.cpp ---------------------
+/// Normals against central differences (h = 1e-6 m) of the gap at positions and radii of order
+/// 0.001..1 m: truncation h^2 |g'''| / 6 <= h^2 / (6 |d|^2) (|d| >= 1 mm in (K2)) and round-off
+/// eps |x| / h, both ~2e-9 at h = 1e-7 m. Measured <= 3.3e-9; 1e-7, while a wrong sign or a
+/// missing projection is an error of order 1.
+constexpr double kGeometryFd = 1e-7;
+/// The normal of a disk 1 um off the ring centre against the coincident-centre fallback: the
+/// cancellation in c_d - c_r of centres |c| <= 1.8 m, eps |c| / 1e-6 m = 4e-10. Measured ~1e-10;
+/// 1e-8.
+constexpr double kGeometryCancellation = 1e-8;
+
 // ---- contacts: regularised Hunt-Crossley contact (elements/regularised.h) -------------------
 /// The law (H2), (H4) and the wrenches (H5) against their closed forms: round-off of a few
 /// products of order 1 (measured 0 at printed precision); 1e-12.
@@ -84,6 +95,28 @@ constexpr double kIntegratorAgreement = 1e-2;
 /// Relative energy growth bound of the stiff chain at omega_max dt ~ 63 (theta = 0.5: exact
 /// conservation of the quadratic energy up to round-off).
 constexpr double kLinearEnergy = 1e-9;
+
+// ---- engine: oracles of the rows, the factor and the output (test_rows, test_factor, ...) ------
+/// Rows gd = W u + w against central differences (h = 1e-6) of g and of the material points'
+/// tangential displacement, state and velocities of order 1, lever arms <= 0.5 m: truncation
+/// h^2 |g'''| / 6 and round-off eps / h ~ 2e-10. Measured <= 1.2e-9 (40 states, 56 rows); 1e-7, while a wrong lever arm
+/// or sign is an error of order 0.01 and more.
+constexpr double kRowsFd = 1e-7;
+/// Fixed joints holding a loaded body: the reaction La / dt against the applied force and moment,
+/// relative: one body, exact block solve at prox tolerance 1e-14; measured equal at the 10 digits printed; 1e-9.
+constexpr double kFixedJointReaction = 1e-9;
+
+/// SparseFactor (CHOLMOD with the own sweeps, UMFPACK without iterative refinement) against a
+/// dense LLT / partial-pivoting LU of the same diagonally dominant matrix (condition number
+/// below ~10), relative to |x|, and the residual |A x - b| / |b|: round-off, measured <= 3.7e-16;
+/// 1e-12, while a wrong permutation or a skipped factor entry is an error of order 0.1.
+constexpr double kSparseFactor = 1e-12;
+
+/// The output columns against the same quantities recomputed in the test (closed-form link
+/// kinematics, sums over the steps), relative to 1 + |value|: round-off of a few products of
+/// order 1 (the file stores doubles); measured <= 7.4e-17; 1e-12, while a wrong column, a stale
+/// frame or an interval off by a step is an error of order 1e-3 and more.
+constexpr double kOutputRecomputed = 1e-12;
 
 // ---- engine: explicit forces at the predicted positions (S1a), test_explicit_forces.cpp ------
 /// One step of the rigid oscillator against its closed-form matrix and determinant (entries of
@@ -175,6 +208,22 @@ constexpr double kFreeBodyEnergy = 1e-3;
 /// Final rolling speed of the sphere relative to 5/7 v0 (exact for the discrete scheme up to
 /// the last sliding step: v dt / t_roll).
 constexpr double kRollingSpeed = 1e-3;
+
+// ---- examples (tests/app/test_examples.cpp): examples/README.md's figures -------------------
+/// pendulum.yaml's period (mean of the upward zero crossings over 5 s, rows every 10 ms,
+/// interpolated) against the physical pendulum's series to phi0^4 at phi0: the series' remainder
+/// (4e-6) and the theta scheme's (omega dt)^2 / 12 (1e-6) are small; the viscous joint lowers the
+/// amplitude by 2.5 % over the 5 s, which shortens the mean period by ~phi0 dphi / 8 = 4e-4;
+/// measured 2.4e-4; 1e-3.
+constexpr double kExamplePendulumPeriod = 1e-3;
+/// spinning_top.yaml's mean precession rate over 1.5 s against the slow-precession estimate
+/// m g L / (I_z omega): the next order of the fast-top expansion is I_1 m g L / (I_z omega)^2
+/// ~ 3 % (I_1 about the tip); measured 2.7 % (2.100 against 2.044 rad/s); 5 %.
+constexpr double kExamplePrecession = 0.05;
+/// chain_of_balls.yaml: the balls' final speeds against Newton's cradle (1 m/s for the last, 0
+/// for the others) [m/s]: the impacts happen one after the other (1 mm gaps), and an elastic
+/// impact of two equal masses exchanges their velocities exactly: measured 0; 1e-9.
+constexpr double kExampleCradle = 1e-9;
 
 // ---- rotor -------------------------------------------------------------------------------------
 /// Symmetry of M, K, D and skew symmetry of G, K_c, N_B, relative to the Frobenius norm: exact by
