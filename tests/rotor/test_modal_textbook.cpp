@@ -503,7 +503,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("modal textbook: removed eigenvalues are reported; supports of 1e25 N/m stay exact",
+TEST_CASE("modal textbook: removed eigenvalues are reported, supports of 1e25 N/m stay exact",
           "[rotor][modal][textbook]") {
   Jeffcott j;
   j.rho = 1e-3 * kSteel;
