@@ -16,6 +16,7 @@ option(RUBSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" O
 option(RUBSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RUBSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RUBSIM_NO_MALLOC_CHECK "Compile Eigen's runtime no-malloc check in (tests assert the step allocates nothing)" ON)
+option(RUBSIM_BUILD_PYTHON "Build the Python package `rubsim` (python/) when pybind11 is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -48,6 +49,27 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/${rubsim_bin_to_lib}")
 # and the attributes of every result file.
 include(cmake/rubsim_version.cmake)
 
+# The Python package (python/README.md): pybind11 (Debian: pybind11-dev) for Debian's python3,
+# whose numpy, h5py and matplotlib it uses. Found before the libraries, which must then be
+# position-independent (cmake/rubsim_targets.cmake).
+set(RUBSIM_PYTHON OFF)
+if(RUBSIM_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the rubsim package")
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(RUBSIM_PYTHON ON)
+    message(STATUS "rubsim Python package: pybind11 ${pybind11_VERSION}, ${Python_EXECUTABLE}")
+  else()
+    message(STATUS "rubsim Python package: not built (pybind11 or the Python headers not found; "
+                   "Debian: pybind11-dev python3-dev)")
+  endif()
+endif()
+
 # One library per layer folder (docs/decisions/0008-layers.md); usage requirements on the
 # targets, headers staged per target so that a layer sees only the layers below it.
 include(cmake/rubsim_targets.cmake)
@@ -66,6 +88,9 @@ add_subdirectory(elements)
 add_subdirectory(rotor)
 add_subdirectory(app)
 add_subdirectory(examples)
+if(RUBSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The installed package: rubsimConfig.cmake, rubsimConfigVersion.cmake, rubsimTargets.cmake
 # (imported targets rubsim::engine, ... and the umbrella rubsim::rubsim) and rubsim.pc.

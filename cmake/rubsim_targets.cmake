@@ -27,6 +27,9 @@ endfunction()
 #   only, not installed).
 # - Every library links rubsim_base (the lowest layer: EIGEN_RUNTIME_NO_MALLOC and the shared
 #   helpers) publicly and the warning flags (rubsim_flags) privately, in the build tree only.
+# - With the Python package (RUBSIM_PYTHON), the libraries are linked into its extension module,
+#   a shared object, and so are position-independent; -fno-semantic-interposition lets the
+#   compiler keep inlining and calling the libraries' own functions directly, as without -fPIC.
 function(rubsim_add_library name)
   cmake_parse_arguments(ARG "INTERFACE" "EXPORT" "HEADERS;PRIVATE_HEADERS;SOURCES;PUBLIC;PRIVATE" ${ARGN})
   if(ARG_INTERFACE)
@@ -74,6 +77,10 @@ function(rubsim_add_library name)
   endif()
   if(NOT ARG_INTERFACE)
     target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:rubsim_flags> ${ARG_PRIVATE})
+    if(RUBSIM_PYTHON)
+      set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+    endif()
   endif()
   install(TARGETS ${name} EXPORT rubsimTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel

@@ -11,4 +11,5 @@ rubsim_add_library(rubsim_elements EXPORT elements HEADERS elements
     contact_elements.cpp
     regularised.cpp
     cascade.cpp
+    pid_controller.cpp
   PUBLIC rubsim_engine rubsim_controller)

@@ -19,7 +19,7 @@ LAYERS = {
     "elements": 3,
     "rotor/model": 4,
     "app": 5,
-    "examples": 6,
+    "examples": 6, "python": 6,
 }
 # Headers that only their own folder includes (not installed); tests/ may include them too.
 PRIVATE = {

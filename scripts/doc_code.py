@@ -7,7 +7,7 @@
     ```
 
 must equal the region between `// [doc:definition]` and `// [/doc]` of that file (indentation
-removed). Checks every such block of the given pages, or rewrites them with --write.
+removed; in a Python file `# [doc:definition]` and `# [/doc]`). Checks every such block of the given pages, or rewrites them with --write.
 
     scripts/doc_code.py [--write] PAGE.md...     exit 0: all equal (or written); 1: a block differs
 """
@@ -21,16 +21,18 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 
 
 def region(path, name):
-    """The dedented lines between // [doc:name] and the next // [/doc] of the file."""
+    """The dedented lines between // [doc:name] (Python: # [doc:name]) and the next // [/doc]
+    (# [/doc]) of the file."""
     with open(os.path.join(ROOT, path), encoding="utf-8") as f:
         lines = f.read().split("\n")
-    start = [i for i, l in enumerate(lines) if l.strip() == f"// [doc:{name}]"]
+    c = "#" if path.endswith(".py") else "//"
+    start = [i for i, l in enumerate(lines) if l.strip() == f"{c} [doc:{name}]"]
     if len(start) != 1:
-        raise SystemExit(f"doc_code: {path}: {len(start)} markers '// [doc:{name}]', need 1")
-    end = next((i for i in range(start[0] + 1, len(lines)) if lines[i].strip() == "// [/doc]"),
+        raise SystemExit(f"doc_code: {path}: {len(start)} markers '{c} [doc:{name}]', need 1")
+    end = next((i for i in range(start[0] + 1, len(lines)) if lines[i].strip() == f"{c} [/doc]"),
                None)
     if end is None:
-        raise SystemExit(f"doc_code: {path}: '// [doc:{name}]' has no '// [/doc]'")
+        raise SystemExit(f"doc_code: {path}: '{c} [doc:{name}]' has no '{c} [/doc]'")
     return textwrap.dedent("\n".join(lines[start[0] + 1:end])).split("\n")
 
 

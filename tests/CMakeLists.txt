@@ -33,6 +33,9 @@ add_subdirectory(rotor)
 add_subdirectory(controller)
 add_subdirectory(app)
 add_subdirectory(scripts)
+if(RUBSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Peer cross-check with Siconos (optional: skipped with a message when Siconos is not found).
 include(${PROJECT_SOURCE_DIR}/bench/siconos/siconos.cmake)
