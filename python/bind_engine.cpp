@@ -24,10 +24,14 @@ py::object view(const std::shared_ptr<Data>& owner, void* p, py::ssize_t n, cons
                 bool writable) {
   const py::array::ShapeContainer shape{n};
   const py::array::StridesContainer strides{dt.itemsize()};
-  if (n == 0) return py::array(dt, shape, strides);
-  auto* keep = new std::shared_ptr<Data>(owner);
-  py::capsule base(keep, [](void* v) { delete static_cast<std::shared_ptr<Data>*>(v); });
-  py::array a(dt, shape, strides, p, base);
+  py::array a;
+  if (n == 0) {
+    a = py::array(dt, shape, strides);
+  } else {
+    auto* keep = new std::shared_ptr<Data>(owner);
+    py::capsule base(keep, [](void* v) { delete static_cast<std::shared_ptr<Data>*>(v); });
+    a = py::array(dt, shape, strides, p, base);
+  }
   if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return std::move(a);
 }

@@ -53,8 +53,9 @@ def test_python_pd_equals_the_cpp_pid_controller():
     assert np.abs(q_py - q_cpp).max() <= 1e-12 * np.abs(q_cpp).max(), \
         np.abs(q_py - q_cpp).max()
     assert np.array_equal(d_py.signals, d_cpp.signals)
-    # sampled at t0 and every T_c: 500 steps of 1e-4 s -> samples at 0, 2e-4, ... (250)
-    assert len(pd.samples) == 250
+    # sampled at t0 and every T_c: 500 steps of 1e-4 s reach 0.05 s, samples at 0, 2e-4, ...,
+    # 0.05 s (the last one at the end of step 500)
+    assert len(pd.samples) == 251
     assert np.allclose(np.diff(pd.samples), T_C)
 
 

@@ -57,18 +57,23 @@ BAD = """options:
 bodies:
   - name: ball
     type: planar
-    mass: -1.0
+    mass: {mass}
     inertia: 0.004
 """
 
 
 def test_bad_scenario_text_raises_with_line_and_column():
+    # a value of the wrong type: placed at the value
     with pytest.raises(rubsim.ScenarioError) as e:
-        rubsim.parse_scenario(BAD, "bad.yaml")
-    assert e.value.file == "bad.yaml"
-    assert e.value.line == 7 and e.value.column == 11, str(e.value)
-    assert "mass" in str(e.value)
+        rubsim.parse_scenario(BAD.format(mass="heavy"), "bad.yaml")
+    assert (e.value.file, e.value.line, e.value.column) == ("bad.yaml", 7, 11), str(e.value)
+    assert "mass [kg]: expected a number, got 'heavy'" in str(e.value)
     assert isinstance(e.value, ValueError)
+    # a value the model refuses: placed at the body, naming it and the quantity
+    with pytest.raises(rubsim.ScenarioError) as e:
+        rubsim.parse_scenario(BAD.format(mass=-1.0), "bad.yaml")
+    assert (e.value.line, e.value.column) == (5, 5), str(e.value)
+    assert "planar body 'ball': mass must be > 0 kg, got -1 kg" in str(e.value)
 
 
 def test_yaml_syntax_error_and_missing_file():
@@ -100,11 +105,13 @@ def test_wrong_argument_types():
 
 
 def test_model_error_names_the_element():
+    from rotor_models import T_C, definition
     b = rubsim.ModelBuilder()
-    b.add_signal("F")
-    b.add_controller(rubsim.PidController("pid", rubsim.PidGains(K_P=1.0, T_c=2e-4)), 2e-4,
-                     [], [0])
-    with pytest.raises(rubsim.ModelError, match="pid"):
+    rotor = rubsim.add_rotor_model(b, definition())
+    b.add_controller(rubsim.PidController("pid", rubsim.PidGains(K_P=1.0, T_c=T_C)), T_C,
+                     rotor.sensors, [b.add_signal("F")])
+    with pytest.raises(rubsim.ModelError,
+                       match="PID controller 'pid': needs one output per measurement"):
         b.build()
 
 
