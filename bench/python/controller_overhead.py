@@ -2,17 +2,20 @@
 """The cost of a Python controller per sample (docs/benchmarks.md, "Python controllers"): the
 12 mm rig of [T] (rubsim.add_rig(rig12), 500 rpm, ring, no excitation, dt = 1e-4 s) with a PD on
 the magnetic-bearing disk at 5 kHz (T_c = 2e-4 s, two position sensors, a signal force), run
-with simulate() without output, the law in C++ (PidController) and the same law in Python
+with simulate() without output, timed in process CPU time (time.process_time: the machine may
+be shared, and the run is one thread), the law in C++ (PidController) and the same law in Python
 (numpy arrays, and plain floats); beside it the controlled 12 mm rig scenario with its C++
 cascade at 5 kHz (examples/rig12_500rpm_controlled.yaml) and the uncontrolled rig without a
-controller. Median of REPEATS runs each; overhead per sample = (wall of the Python run - wall
-of the C++ run) / samples.
+controller. The cases run in turn, REPEATS rounds, and each case's figure is its fastest run
+(the least disturbed by other processes); overhead per sample = (CPU time of the Python run - CPU
+time of the C++ run) / samples.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python/controller_overhead.py [T_END] [REPEATS]
 """
 import os
 import statistics
 import sys
+import time
 
 import numpy as np
 
@@ -66,12 +69,11 @@ def rig(controller, t_end):
     return b.build()
 
 
-def wall(make, repeats):
-    times = []
-    for _ in range(repeats):
-        model = make()
-        times.append(rubsim.simulate(model).summary.wall_time)
-    return statistics.median(times), model
+def cpu_time(model):
+    data = rubsim.Data(model)
+    t0 = time.process_time()
+    rubsim.simulate(model, data)
+    return time.process_time() - t0
 
 
 def main():
@@ -87,13 +89,18 @@ def main():
         ("controlled 12 mm rig, C++ cascade", lambda: rubsim.scenario(
             os.path.join(ROOT, "examples", "rig12_500rpm_controlled.yaml"), t_end=t_end)),
     ]
-    results = {}
-    print("%-40s %10s %8s %12s" % ("case", "wall [s]", "steps", "us per step"))
-    for name, make in cases:
-        w, model = wall(make, repeats)
-        steps = int(round(t_end / model.options.dt))
-        results[name] = w
-        print("%-40s %10.3f %8d %12.2f" % (name, w, steps, 1e6 * w / steps))
+    models = {name: make() for name, make in cases}
+    runs = {name: [] for name, _ in cases}
+    for _ in range(repeats):
+        for name, _ in cases:
+            runs[name].append(cpu_time(models[name]))
+    results = {name: min(t) for name, t in runs.items()}
+    print("%-40s %10s %10s %8s %12s" % ("case", "CPU [s]", "median", "steps", "us per step"))
+    for name, _ in cases:
+        steps = int(round(t_end / models[name].options.dt))
+        print("%-40s %10.3f %10.3f %8d %12.2f" % (name, results[name],
+                                                   statistics.median(runs[name]), steps,
+                                                   1e6 * results[name] / steps))
     cpp = results["12 mm rig + PD in C++ (PidController)"]
     for name in ("12 mm rig + PD in Python (numpy)", "12 mm rig + PD in Python (floats)"):
         print("%s: %.2f us per sample over the C++ PD (%d samples at 5 kHz)"
