@@ -4,7 +4,9 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cstddef>
 #include <optional>
+#include <type_traits>
 
 #include "app/rotor_scenario.h"
 #include "app/scenario.h"
@@ -34,6 +36,36 @@ py::object view(const std::shared_ptr<Data>& owner, void* p, py::ssize_t n, cons
   }
   if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return std::move(a);
+}
+
+/// The fields of StepStats as a numpy record (names, formats, byte offsets).
+py::dtype step_stats_dtype() {
+  static_assert(std::is_standard_layout_v<StepStats>, "offsetof needs a standard-layout type");
+  static_assert(sizeof(SolveStatus) == sizeof(int), "status is read as int32");
+  py::list names, formats, offsets;
+  auto field = [&](const char* name, const char* format, std::size_t offset) {
+    names.append(name);
+    formats.append(format);
+    offsets.append(offset);
+  };
+  const std::size_t s = offsetof(StepStats, solve), c = offsetof(StepStats, correction);
+  field("status", "i4", s + offsetof(SolveStats, status));
+  field("iterations", "i4", s + offsetof(SolveStats, iterations));
+  field("residual", "f8", s + offsetof(SolveStats, residual));
+  field("change", "f8", s + offsetof(SolveStats, change));
+  field("correction_status", "i4", c + offsetof(SolveStats, status));
+  field("correction_iterations", "i4", c + offsetof(SolveStats, iterations));
+  field("correction_residual", "f8", c + offsetof(SolveStats, residual));
+  field("active_contacts", "i4", offsetof(StepStats, active_contacts));
+  field("max_penetration", "f8", offsetof(StepStats, max_penetration));
+  field("max_joint_violation", "f8", offsetof(StepStats, max_joint_violation));
+  field("retried", "?", offsetof(StepStats, retried));
+  py::dict d;
+  d["names"] = names;
+  d["formats"] = formats;
+  d["offsets"] = offsets;
+  d["itemsize"] = sizeof(StepStats);
+  return py::dtype::from_args(d);
 }
 
 void check_pair(const Model& model, const PyData& data) {
@@ -126,6 +158,14 @@ std::unique_ptr<PyData> make_py_data(std::shared_ptr<const Model> model) {
   d->La = view(d->data, x.La.data(), x.La.size(), f8, false);
   d->active = view(d->data, x.active.data(), static_cast<py::ssize_t>(x.active.size()), b1, false);
   d->signals = view(d->data, x.signals.data(), x.signals.size(), f8, false);
+  {
+    auto* keep = new std::shared_ptr<Data>(d->data);
+    py::capsule base(keep, [](void* v) { delete static_cast<std::shared_ptr<Data>*>(v); });
+    py::array a(step_stats_dtype(), py::array::ShapeContainer{}, py::array::StridesContainer{},
+                &x.step_stats, base);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    d->step_stats = std::move(a);
+  }
   return d;
 }
 
@@ -224,20 +264,6 @@ void bind_engine(py::module_& m) {
       .def("find_signal", &Model::find_signal, "signal index by name, -1 if absent")
       .def("find_sensor", &Model::find_sensor, "sensor index by name, -1 if absent");
 
-  py::class_<SolveStats>(m, "SolveStats", "One solve of the prox solver (contacts/prox_solver.h).")
-      .def_property_readonly("converged",
-                             [](const SolveStats& s) { return s.status == SolveStatus::kConverged; })
-      .def_readonly("iterations", &SolveStats::iterations)
-      .def_readonly("residual", &SolveStats::residual, "law residual at exit")
-      .def_readonly("change", &SolveStats::change, "last |La^{k+1} - La^k|_inf [N s]");
-  py::class_<StepStats>(m, "StepStats",
-                        "Statistics of the last step (engine/data.h); live: read from Data.")
-      .def_readonly("solve", &StepStats::solve, "the velocity-level solve (S6)")
-      .def_readonly("correction", &StepStats::correction, "the position correction (S9)")
-      .def_readonly("active_contacts", &StepStats::active_contacts)
-      .def_readonly("max_penetration", &StepStats::max_penetration, "[m]")
-      .def_readonly("max_joint_violation", &StepStats::max_joint_violation, "[m or rad]")
-      .def_readonly("retried", &StepStats::retried);
   py::class_<RunStats>(m, "RunStats", "Totals of the run so far (engine/data.h); live.")
       .def_readonly("steps", &RunStats::steps)
       .def_readonly("solver_iterations", &RunStats::solver_iterations)
@@ -265,9 +291,12 @@ void bind_engine(py::module_& m) {
                              "per contact: active in the last step (bool), read-only")
       .def_property_readonly("signals", [](const PyData& d) { return d.signals; },
                              "held signal values, read-only")
-      .def_property_readonly("step_stats", [](const PyData& d) -> const StepStats& {
-        return d.data->step_stats;
-      }, py::return_value_policy::reference_internal, "statistics of the last step")
+      .def_property_readonly("step_stats", [](const PyData& d) { return d.step_stats; },
+                             "statistics of the last step: a read-only 0-d numpy record on "
+                             "Data's StepStats (fields status (0 converged, 1 max iterations, "
+                             "2 diverged), iterations, residual, change [N s], "
+                             "correction_status, correction_iterations, correction_residual, "
+                             "active_contacts, max_penetration [m], max_joint_violation, retried)")
       .def_property_readonly("run_stats", [](const PyData& d) -> const RunStats& {
         return d.data->run_stats;
       }, py::return_value_policy::reference_internal, "totals so far")

@@ -22,6 +22,7 @@ struct PyData {
   std::shared_ptr<const Model> model;
   std::shared_ptr<Data> data;
   py::object q, u, La, active, signals;  ///< numpy views (q, u writable; the rest read-only)
+  py::object step_stats;                 ///< read-only 0-d structured view of Data::step_stats
 };
 
 /// A PyData for the model (make_data; a Python controller's reset() is called here).

@@ -20,7 +20,7 @@ from ._rubsim import (  # noqa: F401 (the public C++ API)
     RigModelOptions, RigNodes, RingHandle, RingMount, RingSupport, Rotor, RotorDefinition,
     RotorElementOptions, RotorHandle, RotorModel, RotorModelDefinition, RotorReduction,
     RotorSensor, RotorUnbalance, RotatingLoad, RubContactLaw, RubLaw, RubPlane, RubRing,
-    RunStats, RunSummary, Sensor, SensorKind, ShaftSection, SimulateResult, SolveStats, StepStats,
+    RunStats, RunSummary, Sensor, SensorKind, ShaftSection, SimulateResult,
     TimeFunction, TimeFunctionKind, __version__, add_rig, add_rotor_model, build_rotor, commit,
     constant_speed, disk_from_geometry, isotropic_bearing, parse_scenario, read_scenario,
     read_scenario_text, rig12, rig40, rpm, simulate, step)

@@ -27,3 +27,10 @@ add_test(NAME scripts_python_guide_code
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/doc_code.py
                  ${PROJECT_SOURCE_DIR}/docs/python.md)
 set_tests_properties(scripts_python_guide_code PROPERTIES TIMEOUT 60 LABELS scripts)
+
+# The installed package: `cmake --install` into a scratch prefix, imported from there.
+add_test(NAME python_installed_package
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/installed_package.py
+                 ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/prefix
+                 ${RUBSIM_PYTHON_INSTALL_DIR} ${PROJECT_SOURCE_DIR}/examples/bouncing_ball.yaml)
+set_tests_properties(python_installed_package PROPERTIES TIMEOUT 300 LABELS python)

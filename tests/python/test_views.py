@@ -17,19 +17,42 @@ def address(a):
 
 def test_views_share_memory_with_data_across_steps(ball):
     d = rubsim.Data(ball)
-    q, u, La, active = d.q, d.u, d.La, d.active
-    addresses = [address(x) for x in (q, u, La, active)]
+    q, u, La, active, stats = d.q, d.u, d.La, d.active, d.step_stats
+    addresses = [address(x) for x in (q, u, La, active, stats)]
     y0 = float(q[1])
     for _ in range(2000):
         rubsim.step(ball, d)
-    assert d.q is q and d.u is u and d.La is La and d.active is active
-    assert [address(x) for x in (d.q, d.u, d.La, d.active)] == addresses
+    assert d.q is q and d.u is u and d.La is La and d.active is active and d.step_stats is stats
+    assert [address(x) for x in (d.q, d.u, d.La, d.active, d.step_stats)] == addresses
     assert q[1] < y0                   # the ball fell: the view shows the new state
     assert d.t == pytest.approx(0.2)
     assert q.shape == (ball.nq,) and La.shape == (ball.n_rows,)
     assert active.dtype == np.bool_ and active.shape == (len(ball.contacts),)
     assert d.run_stats.steps == 2000
-    assert d.step_stats.solve.iterations >= 0
+    assert stats.shape == () and not stats.flags.writeable
+    assert stats["status"] == 0 and stats["active_contacts"] == int(active.sum())
+
+
+def test_step_stats_are_the_live_record():
+    # the ball at rest on the floor from the start: the contact is active and solved every step
+    m = rubsim.scenario(BALL_ON_FLOOR)
+    d = rubsim.Data(m)
+    stats = d.step_stats
+    assert stats["iterations"] == 0
+    rubsim.step(m, d)
+    assert stats["active_contacts"] == 1 and stats["iterations"] >= 1   # the same view, updated
+    assert stats["residual"] >= 0.0 and stats["max_penetration"] >= 0.0
+    with pytest.raises(ValueError):
+        stats["iterations"] = 3
+
+
+BALL_ON_FLOOR = """options: {dt: 1.0e-3, t_end: 0.1, gravity: [0, -9.81, 0]}
+bodies:
+  - {name: ball, type: planar, mass: 1.0, inertia: 0.004, position: [0.0, 0.1]}
+contacts:
+  - {name: floor, type: sphere-plane, frame1: ball, frame2: ground, radius1: 0.1,
+     normal: [0, 1, 0]}
+"""
 
 
 def test_writing_q_sets_the_state_and_solver_arrays_are_read_only(ball):
@@ -101,6 +124,18 @@ def test_simulate_releases_the_gil(tmp_path):
 def rubsim_example(name):
     from conftest import example
     return example(name)
+
+
+def test_ctrl_c_stops_simulate(tmp_path):
+    import os
+    import signal
+    model = rubsim.scenario(rubsim_example("disk_in_ring.yaml"), t_end=500.0)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        rubsim.simulate(model, output=str(tmp_path / "int.h5"))
+    timer.join()
+    assert rubsim.Results(tmp_path / "int.h5")["solver"].t[-1] < 500.0
 
 
 def test_progress_callback(tmp_path):
