@@ -94,8 +94,8 @@ ScenarioOverrides overrides(std::optional<double> t_end, std::optional<double> d
 
 std::shared_ptr<Model> shared(Model&& m) { return std::make_shared<Model>(std::move(m)); }
 
-/// simulate() as `rubsim run` does it (app/main.cpp run_command): the rub-state analysis of a
-/// rotor-ring model into the file, the GIL released while stepping; `progress(t, t_end)` at most
+/// simulate() as `rubsim run` does it (app/main.cpp run_command): the rub state of a rotor-ring
+/// model (the model's observer, streamed into the file), the GIL released while stepping; `progress(t, t_end)` at most
 /// every `interval` wall seconds (and at the end); Ctrl-C stops the run at the next output row.
 SimulateResult simulate_py(const std::shared_ptr<Model>& model, PyData* data_in,
                            const std::string& output, const py::object& progress,
@@ -111,7 +111,6 @@ SimulateResult simulate_py(const std::shared_ptr<Model>& model, PyData* data_in,
     throw py::type_error("simulate: progress must be callable as progress(t, t_end), got " +
                          std::string(py::str(py::type::of(progress))));
   const bool writes = !output.empty() && model->output_every > 0;
-  RunRubAnalysis rub(*model);
   RunOptions run;
   run.output_path = writes ? output : "";
   using Clock = std::chrono::steady_clock;
@@ -131,12 +130,11 @@ SimulateResult simulate_py(const std::shared_ptr<Model>& model, PyData* data_in,
                                 std::to_string(data.t) + " s:\n" + format_python_error(e));
     }
   };
-  if (rub.active()) run.observer = rub.observer(run.observer);
   SimulateResult result;
   {
     py::gil_scoped_release release;
-    result.summary = simulate(*model, *d->data, run);
-    result.rub_summary = rub.finish(writes ? output : "");
+    result.summary = simulate(*model, *d->data, run);  // with the model's rub-state observer
+    result.rub_summary = run_rub_summary(*model, *d->data);
   }
   for (std::size_t c = 0; c < model->controllers.size(); ++c)
     result.controller_summary +=
