@@ -370,7 +370,9 @@ void bind_engine(py::module_& m) {
       .def("set_gravity", &ModelBuilder::set_gravity, py::arg("g"), "gravity (3,) [m/s^2]")
       .def("set_description", &ModelBuilder::set_description, py::arg("text"))
       .def("add_signal", &ModelBuilder::add_signal, py::arg("name"), py::arg("initial") = 0.0,
-           "a signal (held controller output); returns its index")
+           py::arg("unit") = "-",
+           "a signal (held controller output) with its unit (its output column label); returns "
+           "its index")
       .def("add_sensor", &ModelBuilder::add_sensor, py::arg("sensor"),
            "a Sensor (engine/control.h (C5)); returns its index")
       .def("add_signal_force", [](ModelBuilder& b, const std::string& name, int frame,

@@ -102,7 +102,6 @@ void bind_rotor(py::module_& m) {
       .def_readwrite("u0", &rr::RotorElementOptions::u0, "initial velocities (n_dofs,)")
       .def_readwrite("disk_unbalance", &rr::RotorElementOptions::disk_unbalance)
       .def_readwrite("unbalance_shape", &rr::RotorElementOptions::unbalance_shape)
-      .def_readwrite("gravity", &rr::RotorElementOptions::gravity, "(3,) [m/s^2]")
       .def_readwrite("frame_nodes", &rr::RotorElementOptions::frame_nodes,
                      "nodes with a frame; empty: all");
   py::class_<rr::RotorReduction>(m, "RotorReduction", "Craig-Bampton reduction (L2).")
