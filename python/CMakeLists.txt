@@ -16,8 +16,7 @@ set(RUBSIM_PYTHON_INSTALL_DIR "${rubsim_python_site}" CACHE STRING
 
 # Shared rubsim libraries (-DBUILD_SHARED_LIBS=ON) are found from the installed module's folder.
 file(RELATIVE_PATH rubsim_py_to_lib /P/${RUBSIM_PYTHON_INSTALL_DIR}/rubsim /P/${CMAKE_INSTALL_LIBDIR})
-# NO_EXTRAS: no link-time optimisation (with it the module took about 3 minutes to link here).
-pybind11_add_module(rubsim_python NO_EXTRAS
+pybind11_add_module(rubsim_python
   module.cpp
   bind_engine.cpp
   bind_control.cpp
