@@ -52,7 +52,8 @@ install(FILES ${CMAKE_BINARY_DIR}/rubsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/
 
 # The scripts `rubsim plot` / `rubsim compare` run (app/script_commands.cpp looks in
 # <bin>/../share/rubsim/scripts).
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot.py ${PROJECT_SOURCE_DIR}/scripts/compare.py
-              ${PROJECT_SOURCE_DIR}/scripts/plot_campbell.py
-              ${PROJECT_SOURCE_DIR}/scripts/plot_regime_map.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/rubsim/scripts COMPONENT runtime)
+set(rubsim_scripts plot.py compare.py plot_campbell.py plot_regime_map.py measured.py signals.py
+    render_frame.py)
+list(TRANSFORM rubsim_scripts PREPEND ${PROJECT_SOURCE_DIR}/scripts/)
+install(FILES ${rubsim_scripts} DESTINATION ${CMAKE_INSTALL_DATADIR}/rubsim/scripts
+        COMPONENT runtime)

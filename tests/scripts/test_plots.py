@@ -135,8 +135,12 @@ if check(rc == 0, "plot_campbell.py exits 0 (%s)" % se.strip()):
 with h5py.File(modal, "r") as f:
     crit = list(f["modal/critical/data"][()][:, 1])
 from_csv = plot_campbell.read_campbell(modal_csv)["critical"]
-check(len(from_csv) == len(crit) and all(abs(a - b) <= 1e-6 * b for a, b in zip(from_csv, crit)),
-      "critical speeds from the CSV crossings %s = those of the HDF5 file %s" % (from_csv, crit))
+# The file's critical speeds are root-found on the tracks (rotor/modal.h), the CSV's crossings are
+# linear between the grid speeds: they agree to the interpolation error (regression bound 1e-4
+# relative; measured at most 2.5e-5, the 9623 rpm crossing of the rig12 example's grid).
+check(len(from_csv) == len(crit) and all(abs(a - b) <= 1e-4 * b for a, b in zip(from_csv, crit)),
+      "critical speeds from the CSV crossings %s = those of the HDF5 file %s to 1e-4"
+      % (from_csv, crit))
 
 # 4. the rotor centre found for the rub scenarios is the physical one
 for path, ring in ((rub_u, "objects/ring"), (rub_c, None)):
