@@ -4,7 +4,7 @@
 # rubsim_app_lib is installed as rubsim::scenario (the scenario reader for C++ and Python users).
 rubsim_add_library(rubsim_app_lib EXPORT scenario HEADERS app
   SOURCES scenario.cpp rotor_scenario.cpp modal_command.cpp rub_analysis.cpp sweep.cpp
-          measurement.cpp
+          interrupt.cpp measurement.cpp
   PUBLIC rubsim_engine rubsim_rotor_kernels rubsim_rotor
   PRIVATE_HEADERS app/scenario_yaml.h
   PRIVATE yaml-cpp rubsim::hdf5)

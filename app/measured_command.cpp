@@ -12,6 +12,7 @@
 #include "app/rotor_scenario.h"
 #include "base/format.h"
 #include "engine/h5_series.h"
+#include "rotor/model/rub_observer.h"
 #include "rotor/rub_state.h"
 
 namespace rubsim {
@@ -137,7 +138,11 @@ std::string revolution_table(const rotor::RubClassification& c) {
   return o.str();
 }
 
-void write_export(const std::string& path, const MeasuredRecord& rec, const MeasuredArgs& args) {
+/// The export: measured/data and, with --rubstate (history and classification given), the rub
+/// state in the series a run's rub-state observer writes (rotor/model/rub_observer.h).
+void write_export(const std::string& path, const MeasuredRecord& rec, const MeasuredArgs& args,
+                  const rotor::RubHistory* history,
+                  const rotor::RubClassification* classification) {
   H5Writer out(path);
   out.set_attribute("", "Description",
                     "rubsim measured record (docs/measurement-format.md), read from " + rec.file);
@@ -160,6 +165,29 @@ void write_export(const std::string& path, const MeasuredRecord& rec, const Meas
   for (std::size_t k = 0; k < rec.t.size(); ++k) {
     for (std::size_t i = 0; i < rec.columns.size(); ++i) row[i] = rec.columns[i].v[k];
     out.append(s, rec.t[k], row.data(), static_cast<int>(row.size()));
+  }
+  if (history != nullptr && classification != nullptr) {
+    const rotor::RubHistory& h = *history;
+    const rotor::RubClassification& c = *classification;
+    std::vector<int> ids;
+    for (const ObserverSeries& series : rotor::rub_state_series(h.delta0)) {
+      std::vector<std::string> l = series.labels;
+      l.insert(l.begin(), "time");
+      ids.push_back(out.add_series(series.group, series.description, l));
+      for (const auto& [name, value] : series.numbers) out.set_attribute(series.group, name, value);
+      for (const auto& [name, values] : series.string_tables)
+        out.set_string_array_attribute(series.group, name, values);
+    }
+    for (const rotor::RevolutionStats& r : c.revolutions)
+      out.append(ids[0], rotor::rub_state_row(r).data(), 9);
+    for (std::size_t k = 0; k < h.t.size(); ++k) {
+      const double phase_row[8] = {
+          h.t[k], h.x[k], h.y[k], c.phase.empty() ? 0.0 : c.phase[k],
+          c.phase_unwrapped.empty() ? 0.0 : c.phase_unwrapped[k], c.gamma.empty() ? 0.0 : c.gamma[k],
+          h.la_N.empty() ? 0.0 : h.la_N[k],
+          h.contact.empty() ? 0.0 : static_cast<double>(h.contact[k])};
+      out.append(ids[1], phase_row, 8);
+    }
   }
   out.close();
 }
@@ -219,8 +247,8 @@ int measured_command(const MeasuredArgs& args) {
       std::ofstream probe(args.output, std::ios::app | std::ios::binary);
       if (!probe) throw MeasurementError("cannot write the output file '" + args.output + "'");
     }
-    write_export(args.output, rec, args);
-    if (args.rubstate) write_rub_state(args.output, history, classification);
+    write_export(args.output, rec, args, args.rubstate ? &history : nullptr,
+                 args.rubstate ? &classification : nullptr);
   }
   if (!args.quiet) {
     if (args.rubstate)

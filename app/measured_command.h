@@ -9,7 +9,7 @@
 // OUT.h5 (docs/measurement-format.md "The HDF5 export"): measured/data (time [s], then one column
 // per quantity, "<quantity> [<SI unit>]"), root attributes naming the record and its map; with
 // --rubstate also observers/rub_state and observers/rotor_phase exactly as a run writes them
-// (app/rotor_scenario.h write_rub_state), so scripts/plot.py and scripts/compare.py read both
+// (rotor/model/rub_observer.h rub_state_series, the series a run's observer writes), so scripts/plot.py and scripts/compare.py read both
 // alike. The history classified at the kept rows (RS1-RS3 inputs):
 //   (MR1) rotor centre (x_k, y_k) = quantities x, y [m] (relative to the ring centre)
 //   (MR2) spin angle gamma_k = quantity angle [rad], else from speed Omega_k [rad/s] (RS2)

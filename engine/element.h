@@ -1,6 +1,6 @@
 // What an element author needs from the engine (the public side of the step's stages):
-// - the base classes of user elements: ForceElement (engine/model.h) and Controller
-//   (engine/control.h), and the errors: ModelError (engine/model_builder.h) for bad parameters at
+// - the base classes of user elements: ForceElement (engine/model.h), Controller
+//   (engine/control.h) and Observer (engine/observer.h, derived series written with the output), and the errors: ModelError (engine/model_builder.h) for bad parameters at
 //   build time, SolverError for a run that cannot go on;
 // - adding a force and torque at a frame to the generalised force h, the energies;
 // - the state functions of step stage (S2), for analyses of a model at a given state (a
@@ -31,7 +31,7 @@ void add_frame_wrench(const FrameState& frame, const Eigen::Vector3d& F, const E
                       Eigen::VectorXd& h);
 
 /// Kinetic energy 1/2 u^T M u and potential energy of gravity and springs [J] at the current state
-/// (after evaluate_frames). Linear bodies contribute 1/2 q^T K q.
+/// (after evaluate_frames). Linear bodies contribute 1/2 q^T K q - (f + gravity_lin g)^T q.
 double kinetic_energy(const Model& model, const Data& data);
 double potential_energy(const Model& model, const Data& data);
 

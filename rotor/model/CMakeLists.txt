@@ -6,6 +6,7 @@ rubsim_add_library(rubsim_rotor EXPORT rotor HEADERS rotor/model
     rotor_model.cpp
     rig_models.cpp
     rub_scenarios.cpp
+    rub_observer.cpp
     drive.cpp
     controlled_scenarios.cpp
   PUBLIC rubsim_rotor_kernels rubsim_engine rubsim_elements rubsim_controller)

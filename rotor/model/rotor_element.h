@@ -8,6 +8,13 @@
 // Mhat = M + theta dt (D + Omega G) + theta^2 dt^2 (K + Omega K_c) once per speed (S3), so the
 // shaft's element frequencies do not limit dt.
 //
+// (R3) gravity: Options::gravity (set on the builder before add_rotor) acts on the shaft and
+// disks as the consistent load T^T M R g (R: unit rigid translations of the nodes in x, y;
+// Body::gravity_lin), full and reduced alike; gravity along the axis z is refused (no axial
+// DOF). Output columns (Body::q_labels): "node<i> u_x [m]", u_y, beta_x, beta_y [rad],
+// theta_z [rad], velocities v_x, v_y [m/s], omega_x, omega_y, omega_z [rad/s]; a modal
+// coordinate "mode bending x 2 (123 Hz) eta [-]".
+//
 // Node frames. Every node whose DOFs are physical coordinates of x (all nodes of the full model,
 // the boundary nodes of a Craig-Bampton model) gets a frame "<name>/node<i>" at (0, 0, z_i):
 //   translation x, y = u_x, u_y;  small rotations about x, y, z = beta_x, beta_y, phi;
@@ -58,9 +65,6 @@ struct RotorElementOptions {
   Eigen::VectorXd u0;            ///< initial physical velocities, size n_dofs (empty: 0)
   bool disk_unbalance = true;    ///< add (U1, U2) for the disks with m e > 0
   TimeFunction unbalance_shape;  ///< s(t) of the disks' unbalance (default: constant 1)
-  /// Gravity [m/s^2] on the node translations, a constant f = T^T M g_nodes. Default 0: x are
-  /// deviations from the static equilibrium (the ring centred on the rotor at rest).
-  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   std::vector<int> frame_nodes;  ///< nodes that get a frame; empty: every physical node (the
                                  ///< engine evaluates every frame in every step: long shafts
                                  ///< run faster with only the frames they use)
@@ -72,6 +76,30 @@ struct RotorHandle {
   int body = -1;                ///< index of the linear body in the Model
   std::vector<int> node_frame;  ///< per rotor node: frame index, -1 if the node is not physical
   LinearRotor linear;           ///< the coordinates x (q = T x)
+};
+
+/// The physical displacements u_x, u_y [m] of nodes that are not coordinates of a reduced rotor
+/// (the disks' interior nodes of a Craig-Bampton model), q = T x row by row: the observer series
+/// observers/<rotor>/nodes (columns "node<i> u_x [m]", "node<i> u_y [m]"). add_rotor adds it for
+/// every disk node that is not physical in x.
+class RotorNodesObserver final : public Observer {
+ public:
+  struct Node {
+    int node = -1;
+    std::vector<std::pair<int, double>> wx, wy;  ///< rows of T: (local coordinate, weight)
+  };
+  RotorNodesObserver(std::string rotor, int body, std::vector<Node> nodes)
+      : rotor_(std::move(rotor)), body_(body), nodes_(std::move(nodes)) {}
+  std::string name() const override { return rotor_ + "/nodes"; }
+  std::vector<ObserverSeries> series(const Model& model) const override;
+  std::unique_ptr<ObserverState> make_state(const Model& model) const override;
+  void observe(const Model& model, const Data& data, ObserverState& state,
+               ObserverRows& rows) const override;
+
+ private:
+  std::string rotor_;
+  int body_ = -1;
+  std::vector<Node> nodes_;
 };
 
 /// A spin-locked force element: (U1, U2) unbalances and (U3) synchronous loads on the nodes of a

@@ -8,7 +8,7 @@ rubsim_add_test(test_rotor_linear SOURCES test_linear_rotor.cpp LIBS rubsim_roto
 # The rotor as an engine element; test_rotor_alloc.cpp uses the allocation counter.
 rubsim_add_test(test_rotor_element
   SOURCES test_rotor_element.cpp test_ring_rub.cpp test_craig_bampton_time.cpp test_rig_models.cpp
-          test_rotor_alloc.cpp $<TARGET_OBJECTS:rubsim_malloc_counter>
+          test_rotor_gravity.cpp test_rotor_alloc.cpp $<TARGET_OBJECTS:rubsim_malloc_counter>
   LIBS rubsim_rotor)
 # Rub-state classification: the kernel on synthetic orbits, and classified simulations.
 rubsim_add_test(test_rotor_rub_state SOURCES test_rub_state.cpp test_rub_state_sim.cpp
@@ -20,7 +20,7 @@ rubsim_add_test(test_rotor_rub_state_online SOURCES test_rub_state_online.cpp
 rubsim_add_test(test_rotor_rub_scenarios SOURCES test_rub_scenarios.cpp test_rub_edges.cpp
                 LIBS rubsim_rotor)
 # The rub scenarios as scenario files (`rub_scenario`, app/rotor_scenario.h) and the rub state of a
-# run in HDF5 (RunRubAnalysis).
+# run in HDF5 (the rub-state observer, rotor/model/rub_observer.h).
 rubsim_add_test(test_rotor_rub_yaml SOURCES test_rub_yaml.cpp LIBS rubsim_app_lib)
 # The drive: motor inertia, torsional coupling, speed PID [T 2.68, 2.69].
 rubsim_add_test(test_rotor_drive SOURCES test_drive.cpp LIBS rubsim_rotor)

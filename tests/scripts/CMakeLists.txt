@@ -143,3 +143,10 @@ add_test(NAME scripts_movie
                  ${PROJECT_SOURCE_DIR}/scripts ${scripts_out}/rub_u.h5 ${scripts_out}/movie)
 set_tests_properties(scripts_movie PROPERTIES
                      FIXTURES_REQUIRED scripts_rub TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS scripts)
+
+# scripts/demo (the README's main command) as CI runs it: the twin pair of [T 4.2.2] shortened to
+# 1.2 s (the load at 1.0 s), the twin comparison printed, the PNG checked to exist and be no blank.
+add_test(NAME scripts_demo
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_demo.py
+                 ${PROJECT_SOURCE_DIR}/scripts $<TARGET_FILE:rubsim> ${scripts_out}/demo 1.2)
+set_tests_properties(scripts_demo PROPERTIES TIMEOUT 600 LABELS scripts)

@@ -93,7 +93,7 @@ def check_image(png, name):
 
 # Full FE rotor on the active auxiliary bearing.
 rot, labels = series(hammer_c, "objects/rotor")
-nq = sum(1 for x in labels if x.startswith("q["))
+nq = sum(1 for x in labels if re.match(r"node\d+ (u_x|u_y|beta_x|beta_y|theta_z) \[", x))
 times, blocks, png = paraview_read(hammer_c, "hammer_c", (0, 20, 40))
 if times is not None:
     check(len(times) == len(rot) and np.allclose(times, rot[:, 0], rtol=0, atol=1e-12),
