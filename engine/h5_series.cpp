@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/version.h"
+
 namespace rubsim {
 namespace {
 
@@ -315,6 +317,10 @@ H5Writer::H5Writer(const std::string& path) : impl_(std::make_unique<Impl>()) {
   write_string_attribute(root.get(), "Description",
                          "rubsim time-history output (h5plotserie layout, docs/hdf5-layout.md)",
                          w.where() + ": root group");
+  // Provenance of every file rubsim writes: its version (CMakeLists.txt project()) and the commit
+  // it was built from, the only attributes that differ between builds of one source tree.
+  write_string_attribute(root.get(), "rubsim version", kVersion, w.where() + ": root group");
+  write_string_attribute(root.get(), "rubsim commit", kGitCommit, w.where() + ": root group");
 }
 
 H5Writer::~H5Writer() {

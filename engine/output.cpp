@@ -5,7 +5,6 @@
 #include <string>
 
 #include "base/format.h"
-#include "base/version.h"
 #include "engine/stages.h"
 
 namespace rubsim {
@@ -96,10 +95,6 @@ class SeriesRows final : public ObserverRows {
 Output::Output(const Model& model, const std::string& path)
     : writer_(path), last_row_time_(std::numeric_limits<double>::quiet_NaN()) {
   const Options& o = model.options;
-  // Provenance: the version of rubsim (CMakeLists.txt project()) and the commit it was built
-  // from; the only attributes that differ between builds of one source tree.
-  writer_.set_attribute("", "rubsim version", std::string(kVersion));
-  writer_.set_attribute("", "rubsim commit", std::string(kGitCommit));
   writer_.set_attribute("", "rubsim model", model.description);
   writer_.set_attribute("", "integrator", to_string(o.integrator));
   writer_.set_attribute("", "dt [s]", o.dt);
