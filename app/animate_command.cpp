@@ -705,34 +705,11 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
           << "</Geometry></Grid>\n";
       }
     }
-    for (const ContactDraw& d : contact_draw) {
-      const std::string& name = model.contacts[static_cast<size_t>(d.index)].name;
+    // A contact's circles (when drawn) and the opening of its point grid with the force vector;
+    // the caller adds its scalar attributes and closes the grid.
+    auto open_contact_grids = [&](const std::string& name, bool circles) {
       const std::string g = "contacts/" + name;
-      if (d.circles_series >= 0)
-        x << "<Grid Name=\"" << xml(name) << " circles\"><Topology TopologyType=\"Polyline\" "
-          << "NumberOfElements=\"2\" NodesPerElement=\"" << kCirclePoints + 1 << "\">"
-          << circles_topology << "</Topology><Geometry GeometryType=\"XYZ\">"
-          << slab(table(g + "/circles", 1 + 6 * kCirclePoints), j, 1, 6 * kCirclePoints,
-                  std::to_string(2 * kCirclePoints) + " 3")
-          << "</Geometry></Grid>\n";
-      x << "<Grid Name=\"" << xml(name) << " contact\"><Topology TopologyType=\"Polyvertex\" "
-        << "NumberOfElements=\"1\" NodesPerElement=\"1\"/><Geometry GeometryType=\"XYZ\">"
-        << slab(table(g + "/point", 7), j, 1, 3, "1 3") << "</Geometry>"
-        << "<Attribute Name=\"force [N]\" Center=\"Node\" AttributeType=\"Vector\">"
-        << slab(table(g + "/point", 7), j, 4, 3, "1 3") << "</Attribute>"
-        << "<Attribute Name=\"la_N [N]\" Center=\"Node\" AttributeType=\"Scalar\">"
-        << slab(d.result, k, d.c_la_N, 1, "1") << "</Attribute>"
-        << "<Attribute Name=\"g_N [m]\" Center=\"Node\" AttributeType=\"Scalar\">"
-        << slab(d.result, k, d.c_g_N, 1, "1") << "</Attribute>";
-      if (d.c_active >= 0)
-        x << "<Attribute Name=\"active [-]\" Center=\"Node\" AttributeType=\"Scalar\">"
-          << slab(d.result, k, d.c_active, 1, "1") << "</Attribute>";
-      x << "</Grid>\n";
-    }
-    for (const HuntCrossleyDraw& d : hc_draw) {
-      const std::string& name = d.element->name();
-      const std::string g = "contacts/" + name;
-      if (d.circles_series >= 0)
+      if (circles)
         x << "<Grid Name=\"" << xml(name) << " circles\"><Topology TopologyType=\"Polyline\" "
           << "NumberOfElements=\"2\" NodesPerElement=\"" << kCirclePoints + 1 << "\">"
           << circles_topology << "</Topology><Geometry GeometryType=\"XYZ\">"
@@ -744,6 +721,20 @@ AnimateSummary write_animation(const std::string& result, const std::string& xdm
         << slab(table(g + "/point", 7), j, 1, 3, "1 3") << "</Geometry>"
         << "<Attribute Name=\"force [N]\" Center=\"Node\" AttributeType=\"Vector\">"
         << slab(table(g + "/point", 7), j, 4, 3, "1 3") << "</Attribute>";
+    };
+    for (const ContactDraw& d : contact_draw) {
+      open_contact_grids(model.contacts[static_cast<size_t>(d.index)].name, d.circles_series >= 0);
+      x << "<Attribute Name=\"la_N [N]\" Center=\"Node\" AttributeType=\"Scalar\">"
+        << slab(d.result, k, d.c_la_N, 1, "1") << "</Attribute>"
+        << "<Attribute Name=\"g_N [m]\" Center=\"Node\" AttributeType=\"Scalar\">"
+        << slab(d.result, k, d.c_g_N, 1, "1") << "</Attribute>";
+      if (d.c_active >= 0)
+        x << "<Attribute Name=\"active [-]\" Center=\"Node\" AttributeType=\"Scalar\">"
+          << slab(d.result, k, d.c_active, 1, "1") << "</Attribute>";
+      x << "</Grid>\n";
+    }
+    for (const HuntCrossleyDraw& d : hc_draw) {
+      open_contact_grids(d.element->name(), d.circles_series >= 0);
       const std::pair<const char*, int> values[5] = {{"F_N [N]", d.c_F_N},
                                                      {"|F_T| [N]", d.c_F_T},
                                                      {"g_N [m]", d.c_g_N},
